@@ -34,7 +34,7 @@ nlohmann::json model_list_json() {
                                {"lower", s.lower},
                                {"upper", s.upper},
                                {"default", s.default_value},
-                               {"scale", s.scale == brdf::ParamScale::log ? "log" : "linear"},
+                               {"scale", brdf::param_scale_name(s.scale)},
                                {"per_channel_by_default", s.per_channel}});
       m["reciprocal_by_construction"] = model->reciprocal_by_construction();
     }

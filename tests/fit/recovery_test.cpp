@@ -44,9 +44,9 @@ TEST(Recovery, AbcFromAMerlFitWithGaAndAuto) {
   const auto setup = test::six_lights();
   const auto ga = recovery_trial(*truth, setup, options(OptimizerKind::ga, 8));
   report("abc red-plastic ga", ga);
-  // Measured: 15/20 on these 48 samples. The failures sit in the A–η valley (η → 1 with A → ∞,
-  // or η at its bound 100), where the single GA run ends; `auto` runs two and meets 19/20.
-  EXPECT_GE(ga.recovered, 14);
+  // Measured: 20/20 on these 48 samples. (With η searched as ln η it was 15/20: the failures
+  // sat in the A–η valley, A → ∞ with η → 1, which ln(η − 1) makes a straight line.)
+  EXPECT_GE(ga.recovered, 19);
   const auto au = recovery_trial(*truth, setup, options(OptimizerKind::auto_, 8));
   report("abc red-plastic auto", au);
   EXPECT_GE(au.recovered, 19);
@@ -65,12 +65,15 @@ TEST(Recovery, WardAndCookTorranceWithGaAndAuto) {
   for (const auto& truth_json : {test::ward_truth(), test::cook_torrance_truth()}) {
     const auto truth = brdf::make_model(truth_json);
     const std::string name = truth->name();
-    const auto ga = recovery_trial(*truth, test::six_lights(), options(OptimizerKind::ga, 8, 10));
+    const auto ga = recovery_trial(*truth, test::six_lights(), options(OptimizerKind::ga, 8));
     report(name + " ga", ga);
-    EXPECT_GE(ga.recovered, 9) << name;
-    const auto au = recovery_trial(*truth, test::six_lights(), options(OptimizerKind::auto_, 8, 10));
+    EXPECT_GE(ga.recovered, 19) << name;
+    const auto au = recovery_trial(*truth, test::six_lights(), options(OptimizerKind::auto_, 8));
     report(name + " auto", au);
-    EXPECT_GE(au.recovered, 10) << name;
+    EXPECT_GE(au.recovered, 19) << name;
+    const auto nm = recovery_trial(*truth, test::six_lights(), options(OptimizerKind::nelder_mead, 8));
+    report(name + " nelder-mead from random starts", nm);
+    EXPECT_LT(nm.recovered, au.recovered) << name;
   }
 }
 

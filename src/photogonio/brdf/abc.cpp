@@ -75,6 +75,7 @@ ModelInfo abc_info() {
         ParamSpec c = positive_spec("C", "ABC fall-off exponent of the tails", "1", 0.01, 3.0, 0.8);
         ParamSpec eta = positive_spec("eta", "refractive index of the Fresnel factor", "1", 1.0, 100.0, 1.5);
         eta.valid_lower = 1.0e-6;
+        eta.scale = ParamScale::log_offset;  // A·F0 ∝ A (η−1)² near η = 1: a straight valley in ln(η−1)
         ParamSpec kd = kd_spec(0.1);
         kd.upper = 0.5;
         return build_model<Abc>(d, src, {kd, a, b, c, eta}, {});

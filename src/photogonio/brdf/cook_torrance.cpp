@@ -135,7 +135,7 @@ ModelInfo cook_torrance_info() {
               k.eta = static_cast<int>(specs.size());
               ParamSpec eta = positive_spec("eta", "refractive index (exact Fresnel); null for F = 1", "1",
                                             1.0, 10.0, 1.5);
-              eta.scale = ParamScale::linear;
+              eta.scale = ParamScale::log_offset;  // ks·F0 ∝ ks (η−1)² near η = 1 (Fresnel)
               specs.push_back(eta);
             }
             return build_model<CookTorrance>(d, src, std::move(specs), {"variant"}, k);

@@ -9,6 +9,18 @@
 
 namespace photogonio::brdf {
 
+std::string param_scale_name(ParamScale s) {
+  switch (s) {
+    case ParamScale::linear:
+      return "linear";
+    case ParamScale::log:
+      return "log";
+    case ParamScale::log_offset:
+      return "log-offset";
+  }
+  return "?";
+}
+
 void DirectionBatch::resize(std::size_t n) {
   const auto m = static_cast<Eigen::Index>(n);
   lx.resize(m);

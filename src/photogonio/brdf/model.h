@@ -13,7 +13,11 @@
 
 namespace photogonio::brdf {
 
-enum class ParamScale { linear, log };
+// How an optimiser should search a parameter: p itself, ln p, or ln(p − lower) ("log-offset": for
+// a refractive index η ≥ 1, whose Fresnel F0 = ((η−1)/(η+1))² ∝ (η−1)² near 1, so that the valley
+// "specular scale × F0 = const" becomes a straight line).
+enum class ParamScale { linear, log, log_offset };
+std::string param_scale_name(ParamScale s);  // "linear" | "log" | "log-offset"
 
 struct ParamSpec {
   std::string name;     // as in the JSON description: "kd", "alpha", "lobes[0].n"

@@ -142,7 +142,7 @@ FitResult fit_samples(const measure::SampleTable& table, const FitOptions& optio
     p_free.push_back(best_flat[fl]);
     lo.push_back(std::max(spec.valid_lower, spec.lower - (spec.upper - spec.lower)));
     hi.push_back(std::min(spec.valid_upper, spec.upper + (spec.upper - spec.lower)));
-    scale.push_back(par.is_log(fl) ? std::max(std::abs(best_flat[fl]), 1e-300)
+    scale.push_back(par.is_log(fl) ? std::max(std::abs(best_flat[fl] - par.log_origin(fl)), 1e-300)
                                    : 1e-3 * (spec.upper - spec.lower));
   }
   UncertaintyResult unc;
@@ -177,7 +177,7 @@ FitResult fit_samples(const measure::SampleTable& table, const FitOptions& optio
     e.value = best_flat[fl];
     e.lower = spec.lower;
     e.upper = spec.upper;
-    e.scale = spec.scale == brdf::ParamScale::log ? "log" : "linear";
+    e.scale = brdf::param_scale_name(spec.scale);
     e.status = par.status(fl);
     if (e.status == ParamStatus::free) {
       const auto k = static_cast<std::size_t>(slot[fl]);

@@ -84,6 +84,7 @@ Parameterization::Parameterization(const brdf::Model& model, const ParamConstrai
   source_.assign(n, 0);
   fixed_value_.assign(n, 0.0);
   log_.assign(n, false);
+  origin_.assign(n, 0.0);
   label_.resize(n);
   spec_of_.resize(n);
   channel_of_.assign(n, -1);
@@ -96,7 +97,10 @@ Parameterization::Parameterization(const brdf::Model& model, const ParamConstrai
       spec_of_[k] = s;
       label_[k] = specs[s].per_channel ? specs[s].name + "[" + model.channels()[c] + "]" : specs[s].name;
       channel_of_[k] = specs[s].per_channel ? static_cast<int>(c) : -1;
-      log_[k] = specs[s].scale == brdf::ParamScale::log && specs[s].upper > 0.0;
+      const bool offset = specs[s].scale == brdf::ParamScale::log_offset;
+      origin_[k] = offset ? specs[s].lower : 0.0;
+      log_[k] = (specs[s].scale == brdf::ParamScale::log && specs[s].upper > 0.0) ||
+                (offset && specs[s].upper > specs[s].lower);
     }
   }
   for (const auto& [name, value] : constraints.fixed)
@@ -128,7 +132,9 @@ Parameterization::Parameterization(const brdf::Model& model, const ParamConstrai
       double lo = spec.lower, hi = spec.upper;
       if (log_[k]) {
         // A log-scale search needs a positive lower bound: 1e-9 of the upper one when the spec
-        // starts at 0.
+        // starts at the origin.
+        lo -= origin_[k];
+        hi -= origin_[k];
         lo = std::log(lo > 0.0 ? lo : hi * 1e-9);
         hi = std::log(hi);
       }
@@ -161,7 +167,7 @@ void Parameterization::to_flat(const double* x, std::vector<double>& flat) const
       flat[k] = fixed_value_[k];
     } else if (status_[k] == ParamStatus::free) {
       const double v = x[slot_[k]];
-      flat[k] = log_[k] ? std::exp(v) : v;
+      flat[k] = log_[k] ? origin_[k] + std::exp(v) : v;
     }
   }
   for (std::size_t k = 0; k < status_.size(); ++k)
@@ -178,7 +184,7 @@ std::vector<double> Parameterization::to_internal(const std::vector<double>& fla
   std::vector<double> x(free_index_.size());
   for (std::size_t i = 0; i < free_index_.size(); ++i) {
     const double v = flat[free_index_[i]];
-    x[i] = log_[free_index_[i]] ? std::log(v) : v;
+    x[i] = log_[free_index_[i]] ? std::log(v - origin_[free_index_[i]]) : v;
   }
   return x;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // The optimiser's view of a model's parameters (issue 6): the free parameters as one vector x,
-// log-scale parameters searched as ln p (brdf::ParamScale::log), bounds from the ParamSpecs,
+// log-scale parameters searched as ln p or ln(p − lower) (brdf::ParamScale), bounds from the ParamSpecs,
 // and parameters fixed at a value or tied to another (cx = cy for isotropy).
 #include <optional>
 #include <string>
@@ -45,7 +45,10 @@ class Parameterization {
   ParamStatus status(std::size_t flat) const { return status_[flat]; }
   // For a free flat parameter, its index in x; for a tied one, its source's flat index.
   std::size_t free_index(std::size_t k) const { return free_index_[k]; }  // flat index of free k
+  // Log-scale parameters are searched as ln(p − origin): origin 0 (ParamScale::log) or the
+  // spec's lower bound (ParamScale::log_offset).
   bool is_log(std::size_t flat) const { return log_[flat]; }
+  double log_origin(std::size_t flat) const { return origin_[flat]; }
   // Name of flat parameter k: "kd[r]" for per-channel, "alpha" for shared.
   const std::string& label(std::size_t flat) const { return label_[flat]; }
   std::size_t spec_of(std::size_t flat) const { return spec_of_[flat]; }
@@ -61,6 +64,7 @@ class Parameterization {
   std::vector<std::size_t> free_index_;  // free k → flat index
   std::vector<long> slot_;               // flat → free k (or -1)
   std::vector<bool> log_;
+  std::vector<double> origin_;
   std::vector<double> lower_, upper_;
   std::vector<std::string> label_;
   std::vector<std::size_t> spec_of_;
