@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "photogonio/brdf/registry.h"
+#include "photogonio/fit/cost.h"
 #include "photogonio/fit/fit.h"
 #include "photogonio/fit/recovery.h"
 #include "photogonio/fit/synthetic.h"
@@ -53,6 +54,32 @@ void BM_AbcAuto_6Lights500Columns(benchmark::State& state) {
   state.counters["chi2_per_dof"] = r.train.chi2_per_dof.value_or(0.0);
 }
 BENCHMARK(BM_AbcAuto_6Lights500Columns)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The baseline of the fit above: one evaluation of the abc model and the m2 cost on the same
+// 3000 samples. The fit's time over (its evaluations × this) is the optimisers' own overhead.
+void BM_AbcM2CostEvaluation_6Lights500Columns(benchmark::State& state) {
+  const auto truth = brdf::make_model(kRedPlastic);
+  fit::SyntheticOptions so;
+  so.columns = 500;
+  so.noise_relative = 0.01;
+  const auto table = fit::synthetic_samples(*truth, six_lights(), so);
+  std::vector<std::size_t> rows(table.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = i;
+  const fit::SampleSet samples = fit::make_sample_set(table, rows);
+  const fit::Cost cost(fit::CostKind::m2, samples);
+  auto model = truth->clone();
+  std::vector<double> p(truth->params().begin(), truth->params().end());
+  Eigen::ArrayXXd f(static_cast<Eigen::Index>(samples.size()), 3);
+  double value = 0.0;
+  for (auto _ : state) {
+    p[6] *= 1.0 + 1e-12;  // a new point each time, as an optimiser asks
+    model->set_params(p);
+    model->eval(samples.directions, f);
+    benchmark::DoNotOptimize(value = cost.value(f));
+  }
+  state.counters["samples"] = static_cast<double>(samples.size());
+}
+BENCHMARK(BM_AbcM2CostEvaluation_6Lights500Columns)->Unit(benchmark::kMicrosecond);
 
 // 20-seed recovery of noiseless samples (6 lights × columns); range(0): 0 abc, 1 ward,
 // 2 cook-torrance; range(1): 0 ga, 1 auto, 2 nelder-mead from random starts.

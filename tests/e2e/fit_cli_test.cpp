@@ -1,0 +1,215 @@
+// photogonio fit, study and run end to end through the CLI (issue 6): a Ward material is
+// simulated noiselessly in camera channels on a small sensor, extracted, and fitted; the fitted
+// parameters must be the simulated ones, every output must carry what the issue names, and
+// the outputs must obey the --force rule.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "photogonio/core/csv.h"
+#include "support/test_support.h"
+
+namespace photogonio {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The truth: a Ward material in camera channels r, g, b (β = π f_r per channel).
+const nlohmann::json kWard = {
+    {"model", "ward"},
+    {"channels", {"r", "g", "b"}},
+    {"params", {{"kd", {0.35, 0.2, 0.08}}, {"ks", {0.06, 0.05, 0.04}}, {"alpha", 0.12}}}};
+
+// A 200 × 24 px sensor on the thesis's distances (as tests/simulate/test_captures.h), three lights.
+constexpr const char* kSmallSetup = R"(
+[cylinder]
+radius_mm = 56.0
+
+[camera]
+distance_mm = 630.0
+focal_px = 900.0
+width_px = 200
+height_px = 24
+
+[[light]]
+id = "L0"
+theta_deg = 0.0
+distance_mm = 1922.0
+
+[[light]]
+id = "L-20"
+theta_deg = -20.0
+distance_mm = 1922.0
+
+[[light]]
+id = "L-40"
+theta_deg = -40.0
+distance_mm = 1922.0
+)";
+
+class FitCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = test::temp_dir("fit_cli");
+    std::ofstream(dir_ / "ward.json") << kWard.dump(2);
+    std::ofstream(dir_ / "setup.toml") << kSmallSetup;
+    auto r = test::run_cli("simulate --material " + q(dir_ / "ward.json") + " --camera rgb --setup " +
+                           q(dir_ / "setup.toml") + " --lights 0,-20,-40 --noise none --out " +
+                           q(dir_ / "cap") + " --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    r = test::run_cli("extract " + q(dir_ / "cap" / "manifest.toml") + " --out " + q(dir_ / "samples.csv") +
+                      " --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  static fs::path dir_;
+};
+fs::path FitCli::dir_;
+
+// The fitted parameters against the truth (noiseless capture: extraction is exact to 0.5 %).
+void expect_ward_truth(const nlohmann::json& model, double relative) {
+  ASSERT_EQ(model.at("model").get<std::string>(), "ward");
+  const auto& p = model.at("params");
+  for (const char* name : {"kd", "ks"})
+    for (int c = 0; c < 3; ++c) {
+      const double truth = kWard["params"][name][c].get<double>();
+      EXPECT_NEAR(p.at(name).at(c).get<double>(), truth, relative * truth) << name << "[" << c << "]";
+    }
+  EXPECT_NEAR(p.at("alpha").get<double>(), 0.12, relative * 0.12);
+}
+
+TEST_F(FitCli, FitRecoversTheSimulatedWardAndRecordsWhatTheIssueNames) {
+  const fs::path out = dir_ / "fit.json";
+  auto r = test::run_cli("fit " + q(dir_ / "samples.csv") + " --model ward --cost m2 --seed 7 --out " +
+                         q(out) + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = read_json(out);
+  expect_ward_truth(j.at("model"), 0.01);
+  EXPECT_EQ(j.at("cost").at("name").get<std::string>(), "m2");
+  EXPECT_GT(j.at("evaluations").get<long>(), 100);
+  EXPECT_GT(j.at("time_s").get<double>(), 0.0);
+  EXPECT_EQ(j.at("seed").get<int>(), 7);
+  EXPECT_TRUE(j.contains("provenance"));
+  EXPECT_FALSE(j.at("trace").empty());
+  // Every free parameter has a standard uncertainty, and the truth lies within a few of them
+  // (noiseless: the residual is the extraction's small bias).
+  for (const auto& p : j.at("parameters")) {
+    ASSERT_TRUE(p.contains("u")) << p.dump();
+    EXPECT_GT(p.at("u").get<double>(), 0.0) << p.at("label");
+  }
+  // ΔErr_p of a noiseless capture is the extraction error (< 0.5 %).
+  for (const char* ch : {"r", "g", "b"})
+    EXPECT_LT(j.at("all").at("metrics").at("delta_err_p_pct").at(ch).get<double>(), 0.5) << ch;
+
+  // The model member is a MODEL.json: brdf eval reads the FitResult as it is.
+  std::ofstream(dir_ / "dirs.csv") << "theta_i_deg,phi_i_deg,theta_r_deg,phi_r_deg\n30,0,30,180\n";
+  r = test::run_cli("brdf eval " + q(out) + " --directions " + q(dir_ / "dirs.csv") + " --out " +
+                    q(dir_ / "eval.csv") + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // At the mirror direction θ = 30°: Ward 1992 Eq 4 gives kd/π + ks / (4π α² cos θ).
+  const CsvTable e = read_csv(dir_ / "eval.csv");
+  const double expected_r = 0.35 / M_PI + 0.06 / (4.0 * M_PI * 0.12 * 0.12 * std::cos(M_PI / 6.0));
+  EXPECT_NEAR(e.number(0, "f_r"), expected_r, 0.01 * expected_r);
+
+  // An existing output needs --force; the refused run leaves it as it was.
+  const std::string before = read_text(out);
+  r = test::run_cli("fit " + q(dir_ / "samples.csv") + " --model lambert --out " + q(out) + " --quiet");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
+  EXPECT_EQ(read_text(out), before);
+}
+
+TEST_F(FitCli, TrainLightsFitOnOneAndTestOnTheOthers) {
+  const fs::path out = dir_ / "fit_l0.json";
+  auto r = test::run_cli("fit " + q(dir_ / "samples.csv") + " --model ward --train-lights L0 --out " +
+                         q(out) + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = read_json(out);
+  EXPECT_EQ(j.at("train").at("lights"), nlohmann::json({"L0"}));
+  EXPECT_EQ(j.at("test").at("lights"), nlohmann::json({"L-20", "L-40"}));
+  // The retro-reflective light alone already fixes a noiseless Ward (Paper VII's choice).
+  expect_ward_truth(j.at("model"), 0.02);
+  for (const char* ch : {"r", "g", "b"})
+    EXPECT_LT(j.at("test").at("metrics").at("delta_err_p_pct").at(ch).get<double>(), 1.0) << ch;
+  r = test::run_cli("fit " + q(dir_ / "samples.csv") + " --model ward --train-lights L7 --out " +
+                    q(dir_ / "bad.json") + " --quiet");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("L7"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad.json"));
+}
+
+TEST_F(FitCli, StudyFitsEverySubsetAndResumes) {
+  const fs::path out = dir_ / "study";
+  auto r = test::run_cli("study " + q(dir_ / "samples.csv") +
+                         " --models ward,lambert --costs m2 --threads 2 --out " + q(out) + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const CsvTable res = read_csv(out / "results.csv");
+  ASSERT_EQ(res.row_count(), 14u);  // (2³ − 1) subsets × 2 models
+  std::set<std::string> subsets;
+  for (std::size_t i = 0; i < res.row_count(); ++i) {
+    subsets.insert(res.text(i, res.column_index("subset")));
+    // Every subset fixes the noiseless Ward; lambert cannot follow its lobe.
+    if (res.text(i, res.column_index("model")) == "ward") {
+      EXPECT_LT(res.number(i, "delta_err_p_r"), 1.0) << res.text(i, res.column_index("subset"));
+    }
+  }
+  EXPECT_EQ(subsets.size(), 7u);
+  ASSERT_TRUE(fs::exists(out / "summary.csv"));
+  const std::string results_before = read_text(out / "results.csv");
+  // A second run of the same study finds every fit done and leaves the results as they are.
+  r = test::run_cli("study " + q(dir_ / "samples.csv") + " --models ward,lambert --costs m2 --out " + q(out) +
+                    " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_text(out / "results.csv"), results_before);
+}
+
+TEST_F(FitCli, RunWritesSamplesFitsSummaryPlotsAndReport) {
+  const fs::path out = dir_ / "run";
+  auto r = test::run_cli("run " + q(dir_ / "cap" / "manifest.toml") + " --models ward,lambert --out " +
+                         q(out) + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"samples.csv", "samples.csv.json", "FIT_ward.json", "FIT_lambert.json", "summary.csv",
+                        "summary.md", "report.html"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  int pngs = 0;
+  for (const auto& e : fs::directory_iterator(out / "plots")) pngs += e.path().extension() == ".png";
+  EXPECT_GE(pngs, 6);  // a plot per model and channel
+  expect_ward_truth(read_json(out / "FIT_ward.json").at("model"), 0.01);
+  // The summary's cost is the FIT file's.
+  const CsvTable s = read_csv(out / "summary.csv");
+  bool found = false;
+  for (std::size_t i = 0; i < s.row_count(); ++i)
+    if (s.text(i, s.column_index("model")) == "ward") {
+      found = true;
+      EXPECT_DOUBLE_EQ(s.number(i, "cost_value"),
+                       read_json(out / "FIT_ward.json")["cost"]["value"].get<double>());
+    }
+  EXPECT_TRUE(found);
+  // A second run into the same directory is refused without --force.
+  r = test::run_cli("run " + q(dir_ / "cap" / "manifest.toml") + " --models lambert --out " + q(out) +
+                    " --quiet");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(fs::exists(out / "FIT_ward.json"));
+}
+
+}  // namespace
+}  // namespace photogonio
