@@ -98,19 +98,22 @@ double Environment::pdf(const Eigen::Vector3d& d) const {
 }
 
 std::vector<double> Environment::irradiance(const Eigen::Vector3d& n) const {
+  // Midpoint rule over each pixel with k × k sub-samples, so that small maps (the 8 × 4 uniform
+  // one) are integrated accurately across the horizon of n.
+  const int k = std::max(1, (256 + width_ - 1) / width_);
   std::vector<double> e(channels_, 0.0);
-  const double d_theta = kPi / height_, d_phi = 2.0 * kPi / width_;
-  for (int y = 0; y < height_; ++y) {
+  const double d_theta = kPi / (height_ * k), d_phi = 2.0 * kPi / (width_ * k);
+  for (int y = 0; y < height_ * k; ++y) {
     const double theta = (y + 0.5) * d_theta;
     const double s = std::sin(theta);
-    for (int x = 0; x < width_; ++x) {
+    for (int x = 0; x < width_ * k; ++x) {
       const double phi = (x + 0.5) * d_phi - kPi;
       const Eigen::Vector3d d(s * std::sin(phi), std::cos(theta), -s * std::cos(phi));
       const double cosine = d.dot(n);
       if (cosine <= 0.0) continue;
       const double w = cosine * s * d_theta * d_phi;
-      for (int c = 0; c < channels_; ++c)
-        e[c] += w * radiance_[(static_cast<std::size_t>(y) * width_ + x) * channels_ + c];
+      const std::size_t pixel = static_cast<std::size_t>(y / k) * width_ + static_cast<std::size_t>(x / k);
+      for (int c = 0; c < channels_; ++c) e[c] += w * radiance_[pixel * channels_ + c];
     }
   }
   return e;

@@ -1,0 +1,181 @@
+// `photogonio export mitsuba MODEL_OR_FIT.json --out scene.xml`: a Mitsuba 3 scene of a model's
+// material (its Mitsuba stand-in, with the stand-in's error); `photogonio export merl` is the
+// same command as `photogonio merl export`.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "command.h"
+#include "photogonio/brdf/registry.h"
+#include "photogonio/colour/colour_matrix.h"
+#include "photogonio/core/error.h"
+#include "photogonio/core/output.h"
+#include "photogonio/core/provenance.h"
+#include "photogonio/render/display_colour.h"
+#include "photogonio/render/image_output.h"
+#include "photogonio/render/mitsuba_export.h"
+
+namespace {
+
+using namespace photogonio;
+namespace fs = std::filesystem;
+
+struct Args {
+  cli::CommonOptions common;
+  std::string model;
+  std::string scene = "sphere";
+  std::string light = "studio";
+  std::vector<double> light_dir;
+  double strength = 1.0;
+  int width = 512, height = 512, spp = 64, bounces = 3;
+  std::string colour_mode = "camera";
+  std::string matrix;
+  std::size_t pairs = 16384;
+  bool background = true;
+};
+
+void run(const Args& a) {
+  const fs::path out = a.common.out;
+  if (out.extension() != ".xml")
+    throw InputError(out.string(), 0, "--out", "the Mitsuba scene's --out must end in .xml");
+  std::vector<fs::path> inputs{a.model};
+  if (!a.matrix.empty()) inputs.push_back(a.matrix);
+  if (fs::path(a.light).has_extension()) inputs.push_back(a.light);
+  const std::string scene = a.scene == "test-object" ? "object" : a.scene;
+  if (scene != "sphere" && scene != "object")
+    throw InputError(
+        "--scene", 0, "",
+        "Mitsuba export supports the scenes sphere and object (test-object), not '" + a.scene + "'");
+
+  render::MitsubaSceneOptions o;
+  o.scene = scene;
+  o.lighting.kind = a.light;
+  o.lighting.strength = a.strength;
+  if (!a.light_dir.empty()) {
+    if (a.light_dir.size() != 3) throw InputError("--light-dir", 0, "", "three numbers x,y,z expected");
+    o.lighting.direction = Eigen::Vector3d(a.light_dir[0], a.light_dir[1], a.light_dir[2]);
+    if (!(o.lighting.direction.norm() > 0.0))
+      throw InputError("--light-dir", 0, "", "a non-zero direction expected");
+    o.lighting.direction.normalize();
+  }
+  o.width_px = a.width;
+  o.height_px = a.height;
+  o.spp = a.spp;
+  o.bounces = a.bounces;
+  o.seed = a.common.seed;
+  o.background = a.background;
+  o.file_stem = out.stem().string();
+  if (a.pairs < 256) throw InputError("--pairs", 0, "", "at least 256 direction pairs are needed");
+
+  // Everything that will be written is checked before any work.
+  const fs::path dir = out.parent_path();
+  std::vector<fs::path> targets{out};
+  if (scene == "object") targets.push_back(dir / (o.file_stem + "_object.ply"));
+  const bool map_light = a.light == "studio" || fs::path(a.light).has_extension();
+  if (map_light) {
+    targets.push_back(dir / (o.file_stem + "_envmap" + (render::have_exr_writer() ? ".exr" : ".pfm")));
+  }
+  for (const auto& t : targets) check_output_path(t, {a.common.force, inputs});
+
+  const auto model = brdf::load_model(a.model);
+  std::optional<colour::ColourMatrix> matrix;
+  if (!a.matrix.empty()) matrix = colour::read_matrix_json(a.matrix);
+  const auto colour =
+      render::make_colour_transform(render::parse_colour_mode(a.colour_mode), model->channels(), matrix);
+  o.colour_space = colour.mode == render::ColourMode::camera
+                       ? "the model's camera channels (" + std::to_string(model->channel_count()) +
+                             "), written unchanged as linear RGB"
+                       : "linear sRGB (D65): " + colour.description;
+  o.material_description = a.model + " (" + model->name() + ")";
+
+  const auto fit = render::fit_mitsuba_standin(*model, colour.to_output, a.pairs, a.common.seed);
+  Provenance prov{cli::invocation(), inputs, {}, a.common.seed};
+  prov.options = {{"scene", scene},         {"light", a.light},
+                  {"strength", a.strength}, {"width", a.width},
+                  {"height", a.height},     {"spp", a.spp},
+                  {"bounces", a.bounces},   {"colour", a.colour_mode},
+                  {"pairs", a.pairs},       {"background", a.background}};
+  o.provenance = provenance_json(prov);
+  const auto result = render::mitsuba_scene(fit, o);
+
+  // Staged beside their targets and renamed only when all are written: no half-written scene.
+  std::vector<std::unique_ptr<StagedFile>> staged;
+  std::vector<fs::path> written{out};
+  auto stage = [&](const fs::path& target, const std::string& bytes) {
+    staged.push_back(std::make_unique<StagedFile>(target));
+    std::ofstream f(staged.back()->path(), std::ios::binary);
+    f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!f.flush()) throw InputError(target.string(), 0, "", "cannot be written");
+  };
+  stage(out, result.xml);
+  for (const auto& f : result.files) {
+    stage(dir / f.name, f.bytes);
+    written.push_back(dir / f.name);
+  }
+  for (auto& s : staged) s->commit();
+
+  const auto split = render::blend_split(fit.standin);
+  if (a.common.json) {
+    nlohmann::json files = nlohmann::json::array();
+    for (const auto& w : written) files.push_back(w.string());
+    std::cout << nlohmann::json{{"xml", out.string()},
+                                {"files", files},
+                                {"mapping", fit.mapping},
+                                {"exact", fit.exact},
+                                {"relative_error", fit.relative_error},
+                                {"distribution", render::distribution_name(fit.standin.distribution)},
+                                {"alpha", fit.standin.alpha},
+                                {"diffuse", fit.standin.diffuse},
+                                {"specular", fit.standin.specular},
+                                {"blend_weight", split.weight},
+                                {"colour", o.colour_space}}
+                     .dump(2)
+              << "\n";
+  } else if (!a.common.quiet) {
+    std::cout << "stand-in: " << fit.mapping << "\n"
+              << "stand-in relative error: " << 100.0 * fit.relative_error << " %"
+              << (fit.exact ? " (exact mapping)" : "") << "\n";
+    for (const auto& w : written) std::cout << "wrote " << w.string() << "\n";
+  }
+}
+
+PHOTOGONIO_COMMAND(
+    "export mitsuba", "write a Mitsuba 3 scene (XML) of a model's material, with the stand-in's error",
+    [](CLI::App& cmd) {
+      auto a = std::make_shared<Args>();
+      cmd.add_option("model", a->model, "MODEL.json or a FIT JSON (its model)")->required();
+      cli::add_out_option(cmd, a->common, "scene.xml (a PLY mesh and an EXR map may be written beside it)");
+      cmd.add_option("--scene", a->scene, "sphere | object (= test-object)")->capture_default_str();
+      cmd.add_option("--light", a->light, "studio | uniform | point | directional | an .exr/.hdr map")
+          ->capture_default_str();
+      cmd.add_option("--light-dir", a->light_dir, "point/directional light direction x,y,z")->delimiter(',');
+      cmd.add_option("--strength", a->strength, "radiance scale of the lighting")->capture_default_str();
+      cmd.add_option("--width", a->width, "image width (px)")->capture_default_str();
+      cmd.add_option("--height", a->height, "image height (px)")->capture_default_str();
+      cmd.add_option("--spp", a->spp, "samples per pixel")->capture_default_str();
+      cmd.add_option("--bounces", a->bounces, "path length (1 = direct light only)")->capture_default_str();
+      cmd.add_option("--colour", a->colour_mode, "camera | srgb (needs --matrix)")->capture_default_str();
+      cmd.add_option("--matrix", a->matrix, "the camera's M.json (M̂: camera channels → XYZ)");
+      cmd.add_option("--pairs", a->pairs, "direction pairs for fitting the stand-in")->capture_default_str();
+      cmd.add_flag("!--no-background", a->background, "hide the environment (Mitsuba hide_emitters)");
+      cli::add_force_option(cmd, a->common);
+      cli::add_quiet_option(cmd, a->common);
+      cli::add_json_option(cmd, a->common);
+      cli::add_seed_option(cmd, a->common);
+      cmd.callback([a] { run(*a); });
+    });
+
+// The MERL export under the export group: the same options and behaviour as `merl export`.
+PHOTOGONIO_COMMAND("export merl", "tabulate a 3-channel model into a MERL .binary table (= merl export)",
+                   [](CLI::App& cmd) {
+                     const auto& registry = cli::command_registry();
+                     const auto it = registry.find("merl export");
+                     if (it == registry.end())
+                       throw InputError("export merl: the merl export command is missing");
+                     it->second.setup(cmd);
+                   });
+
+}  // namespace
