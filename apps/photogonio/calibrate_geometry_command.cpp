@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <optional>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -19,6 +20,7 @@
 #include "photogonio/geometry/projector.h"
 #include "photogonio/geometry/ruler.h"
 #include "photogonio/geometry/setup.h"
+#include "photogonio/measure/manifest.h"
 
 namespace {
 
@@ -77,7 +79,7 @@ nlohmann::json comparison_json(const geometry::RulerComparison& c) {
 
 struct RulerArgs {
   cli::CommonOptions common;
-  std::string image, setup, ticks, band, refined_setup;
+  std::string image, setup, ticks, band, refined_setup, manifest;
   bool refine = false;
   double min_depth = geometry::TickFinderOptions{}.min_depth;
 };
@@ -88,10 +90,14 @@ PHOTOGONIO_COMMAND(
       cmd.add_option("IMAGE", a->image,
                      "photograph of the ruler on the cylinder (any OpenCV format, 8/16-bit or float)")
           ->required();
-      cmd.add_option("--setup", a->setup, "setup TOML")->required();
-      cmd.add_option("--ticks", a->ticks, "CSV with a column theta_s_deg: the printed ticks")->required();
-      cmd.add_option("--band", a->band, "image rows R0:R1 (R0 included, R1 not) across the ruler")
-          ->required();
+      cmd.add_option("--manifest", a->manifest,
+                     "a capture manifest with a [ruler] table (photogonio simulate --ruler): the defaults "
+                     "of --setup, --ticks and --band");
+      cmd.add_option("--setup", a->setup, "setup TOML (required without --manifest)");
+      cmd.add_option("--ticks", a->ticks,
+                     "CSV with a column theta_s_deg: the printed ticks (required without --manifest)");
+      cmd.add_option("--band", a->band,
+                     "image rows R0:R1 (R0 included, R1 not) across the ruler (required without --manifest)");
       cmd.add_flag("--refine", a->refine,
                    "also refine camera distance, focal length, principal point x and yaw by least squares");
       cmd.add_option("--refined-setup", a->refined_setup,
@@ -105,7 +111,26 @@ PHOTOGONIO_COMMAND(
       cli::add_json_option(cmd, a->common);
       cmd.callback([a] {
         const fs::path out(a->common.out);
-        const std::vector<fs::path> inputs{a->image, a->setup, a->ticks};
+        std::optional<measure::Manifest> manifest;
+        if (!a->manifest.empty()) {
+          manifest = measure::load_manifest(a->manifest);
+          if (!manifest->ruler)
+            throw InputError(
+                a->manifest, 0, "ruler",
+                "the manifest has no [ruler] table (simulate with --ruler, or give --ticks and --band)");
+        } else {
+          for (const auto& [value, name] :
+               {std::pair{&a->setup, "--setup"}, {&a->ticks, "--ticks"}, {&a->band, "--band"}})
+            if (value->empty())
+              throw InputError(std::string("option ") + name + " is required (or --manifest)");
+        }
+        std::vector<fs::path> inputs{a->image};
+        if (manifest) inputs.push_back(a->manifest);
+        if (!a->setup.empty())
+          inputs.push_back(a->setup);
+        else if (fs::is_regular_file(manifest->setup_source))  // not an inline [setup] table
+          inputs.push_back(manifest->setup_source);
+        inputs.push_back(!a->ticks.empty() ? fs::path(a->ticks) : manifest->ruler->ticks_file);
         check_output_path(out, {a->common.force, inputs});
         fs::path refined_path;
         if (a->refine) {
@@ -115,20 +140,26 @@ PHOTOGONIO_COMMAND(
         } else if (!a->refined_setup.empty()) {
           throw InputError("option --refined-setup needs --refine");
         }
-        const geometry::Setup setup = geometry::load_setup(a->setup);
-        const CsvTable ticks_csv = read_csv(a->ticks);
-        const std::vector<double> ticks = ticks_csv.numbers("theta_s_deg");
+        const geometry::Setup setup = a->setup.empty() ? manifest->setup : geometry::load_setup(a->setup);
+        const std::string ticks_source = a->ticks.empty() ? manifest->ruler->ticks_file.string() : a->ticks;
+        const std::vector<double> ticks = read_csv(ticks_source).numbers("theta_s_deg");
         if (ticks.size() < 3)
-          throw InputError(a->ticks + ": at least 3 ticks are needed (column theta_s_deg)");
+          throw InputError(ticks_source + ": at least 3 ticks are needed (column theta_s_deg)");
         for (double t : ticks)
           if (std::abs(t) >= 90)
-            throw InputError(a->ticks + ": column 'theta_s_deg': a tick at " + format_number(t) +
+            throw InputError(ticks_source + ": column 'theta_s_deg': a tick at " + format_number(t) +
                              " deg cannot be seen (|theta_S| < 90)");
-        const auto colon = a->band.find(':');
-        if (colon == std::string::npos)
-          throw InputError("option --band: expected R0:R1, got '" + a->band + "'");
-        const double b0 = parse_number(a->band.substr(0, colon), "--band");
-        const double b1 = parse_number(a->band.substr(colon + 1), "--band");
+        double b0 = 0, b1 = 0;
+        if (a->band.empty()) {
+          b0 = manifest->ruler->rows.begin;
+          b1 = manifest->ruler->rows.end;
+        } else {
+          const auto colon = a->band.find(':');
+          if (colon == std::string::npos)
+            throw InputError("option --band: expected R0:R1, got '" + a->band + "'");
+          b0 = parse_number(a->band.substr(0, colon), "--band");
+          b1 = parse_number(a->band.substr(colon + 1), "--band");
+        }
         double saturation = 0;
         const Eigen::ArrayXXd img = read_grey_image(a->image, saturation);
         if (img.cols() != setup.camera.width_px || img.rows() != setup.camera.height_px)
@@ -154,6 +185,7 @@ PHOTOGONIO_COMMAND(
         p.command = cli::invocation();
         p.inputs = inputs;
         p.options = {{"band", {r0, r1}}, {"refine", a->refine}, {"min_depth", a->min_depth}};
+        if (manifest) p.options["manifest"] = a->manifest;
         j["provenance"] = provenance_json(p);
         j["band_rows"] = {r0, r1};
         j["row_px"] = row_px;

@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "command.h"
+#include "parse_number.h"
+#include "photogonio/core/csv.h"
 #include "photogonio/core/error.h"
 #include "photogonio/core/output.h"
 #include "photogonio/core/provenance.h"
@@ -12,6 +14,7 @@
 #include "photogonio/simulate/capture.h"
 #include "photogonio/simulate/instrument.h"
 #include "photogonio/simulate/material.h"
+#include "photogonio/simulate/ruler_strip.h"
 
 namespace {
 
@@ -35,6 +38,37 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
   return out;
 }
 
+// --ruler-ticks: FIRST:STEP:LAST (degrees, inclusive), a comma-separated list, or a CSV file
+// with a column theta_s_deg.
+std::vector<double> parse_ruler_ticks(const std::string& text) {
+  if (std::filesystem::is_regular_file(text)) return read_csv(text).numbers("theta_s_deg");
+  const auto c1 = text.find(':');
+  if (c1 == std::string::npos) return parse_list(text, "--ruler-ticks");
+  const auto c2 = text.find(':', c1 + 1);
+  if (c2 == std::string::npos || text.find(':', c2 + 1) != std::string::npos)
+    throw InputError("--ruler-ticks", 0, "",
+                     "expected FIRST:STEP:LAST, a list or a CSV file, got '" + text + "'");
+  const double first = cli::parse_number(text.substr(0, c1), "--ruler-ticks");
+  const double step = cli::parse_number(text.substr(c1 + 1, c2 - c1 - 1), "--ruler-ticks");
+  const double last = cli::parse_number(text.substr(c2 + 1), "--ruler-ticks");
+  if (!(step > 0.0) || last < first)
+    throw InputError("--ruler-ticks", 0, "", "FIRST:STEP:LAST needs STEP > 0 and LAST >= FIRST");
+  if ((last - first) / step > 1000.0) throw InputError("--ruler-ticks", 0, "", "more than 1000 ticks");
+  std::vector<double> out;
+  for (int k = 0; first + k * step <= last + 1e-9 * step; ++k) out.push_back(first + k * step);
+  return out;
+}
+
+measure::RowBand parse_rows(const std::string& text, const std::string& option) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) throw InputError(option, 0, "", "expected R0:R1, got '" + text + "'");
+  const double r0 = cli::parse_number(text.substr(0, colon), option);
+  const double r1 = cli::parse_number(text.substr(colon + 1), option);
+  if (r0 != std::floor(r0) || r1 != std::floor(r1) || r0 < 0 || r1 <= r0 || r1 > 1e6)
+    throw InputError(option, 0, "", "need whole rows 0 <= R0 < R1, got '" + text + "'");
+  return {static_cast<int>(r0), static_cast<int>(r1)};
+}
+
 std::string light_id(double theta) {
   std::ostringstream s;
   s << "L" << theta;
@@ -51,6 +85,9 @@ struct SimulateArgs {
   int stride = 1;
   std::string reference_out;  // what a gonio-spectrophotometer would measure (issue 7)
   std::string instrument = "gcms-3b";
+  bool ruler = false;
+  std::string ruler_rows, ruler_ticks = "-80:10:80";
+  double ruler_tick_width_mm = geometry::RulerSpec{}.tick_width_mm;
 };
 
 PHOTOGONIO_COMMAND(
@@ -82,13 +119,29 @@ PHOTOGONIO_COMMAND(
                      "also write REF.csv: what a gonio-spectrophotometer would measure of the same material");
       cmd.add_option("--instrument", a->instrument, "for --reference-out: gcms-3b | lambda-1050")
           ->capture_default_str();
+      cmd.add_flag("--ruler", a->ruler,
+                   "also render an angular-ruler strip (for photogonio calibrate ruler) in its own rows");
+      auto* ruler_rows = cmd.add_option(
+          "--ruler-rows", a->ruler_rows,
+          "with --ruler: its image rows R0:R1 (default: up to 12 rows ending 4 above the sample strip)");
+      auto* ruler_ticks = cmd.add_option("--ruler-ticks", a->ruler_ticks,
+                                         "with --ruler: printed ticks (theta_S, deg) as FIRST:STEP:LAST, a "
+                                         "comma-separated list or a CSV with a column theta_s_deg")
+                              ->capture_default_str();
+      auto* ruler_width = cmd.add_option("--ruler-tick-width", a->ruler_tick_width_mm,
+                                         "with --ruler: printed tick width in mm (along the surface)")
+                              ->capture_default_str();
       cli::add_force_option(cmd, a->common);
       cli::add_quiet_option(cmd, a->common);
-      cmd.callback([a] {
+      cmd.callback([a, ruler_rows, ruler_ticks, ruler_width] {
+        if (!a->ruler)
+          for (const auto* o : {ruler_rows, ruler_ticks, ruler_width})
+            if (o->count() > 0) throw InputError("option " + o->get_name() + " needs --ruler");
         const std::filesystem::path out(a->common.out);
         std::vector<std::filesystem::path> inputs;
         if (!a->setup.empty()) inputs.push_back(a->setup);
         if (std::filesystem::exists(a->material)) inputs.push_back(a->material);
+        if (a->ruler && std::filesystem::is_regular_file(a->ruler_ticks)) inputs.push_back(a->ruler_ticks);
         check_output_path(out, {a->common.force, inputs});
         if (!a->reference_out.empty()) check_output_path(a->reference_out, {a->common.force, inputs});
 
@@ -132,12 +185,24 @@ PHOTOGONIO_COMMAND(
         spec.seed = a->common.seed;
         if (a->stride < 1) throw InputError("--stride", 0, "", "must be a positive integer");
         spec.column_stride = a->stride;
+        if (a->ruler) {
+          simulate::RulerStripSpec r;
+          r.ruler.tick_theta_s_deg = parse_ruler_ticks(a->ruler_ticks);
+          r.ruler.tick_width_mm = a->ruler_tick_width_mm;
+          if (!a->ruler_rows.empty()) r.rows = parse_rows(a->ruler_rows, "--ruler-rows");
+          simulate::validate_ruler(r.ruler);
+          spec.ruler = r;
+        }
         Provenance p;
         p.command = cli::invocation();
         p.inputs = inputs;
         p.options = {{"material", a->material}, {"camera", a->camera}, {"exposures", a->exposures},
                      {"noise", a->noise},       {"spd", a->light_spd}, {"rows", a->rows},
                      {"bits", a->bits}};
+        if (a->ruler)
+          p.options["ruler"] = {{"rows", a->ruler_rows.empty() ? "auto" : a->ruler_rows},
+                                {"ticks", a->ruler_ticks},
+                                {"tick_width_mm", a->ruler_tick_width_mm}};
         p.seed = a->common.seed;
         spec.provenance = provenance_json(p);
 
@@ -155,6 +220,11 @@ PHOTOGONIO_COMMAND(
                     << setup.lights.size() << " lights × " << spec.exposures_s.size() << " exposures, "
                     << setup.camera.width_px << "×" << setup.camera.height_px << " px, noise " << a->noise
                     << ", seed " << a->common.seed << ") and " << (out / "manifest.toml").string() << "\n";
+        if (!a->common.quiet && result.ruler_rows)
+          std::cout << "ruler strip: rows " << result.ruler_rows->begin << ":" << result.ruler_rows->end
+                    << ", " << spec.ruler->ruler.tick_theta_s_deg.size() << " ticks in "
+                    << (out / "ruler_ticks.csv").string() << " (photogonio calibrate ruler IMAGE --manifest "
+                    << (out / "manifest.toml").string() << ")\n";
       });
     });
 

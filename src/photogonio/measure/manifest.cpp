@@ -8,6 +8,7 @@
 #include <toml++/toml.h>
 
 #include "photogonio/colour/illuminant.h"
+#include "photogonio/core/csv.h"
 #include "photogonio/core/error.h"
 
 namespace photogonio::measure {
@@ -223,6 +224,42 @@ void parse_reference(const Fields& m, Manifest& out) {
   }
 }
 
+// The optional [ruler] table: rows inside the image and clear of both strips, a ticks CSV
+// (column theta_s_deg, at least 3 visible ticks), the print's tick width and reflectances.
+void parse_ruler(const Fields& m, Manifest& out) {
+  const toml::table* t = m.table("ruler", false);
+  if (!t) return;
+  Fields f(*t, m.source(), "ruler.");
+  f.allow_only({"rows", "ticks", "tick_width_mm", "paper_reflectance", "ink_reflectance"});
+  RulerRegion r;
+  r.rows = row_band(f, "rows", out.setup.camera.height_px);
+  const auto clash = [&](const RowBand& b, const std::string& name) {
+    if (r.rows.begin < b.end && b.begin < r.rows.end)
+      f.fail("rows", "rows [" + std::to_string(r.rows.begin) + ", " + std::to_string(r.rows.end) +
+                         ") overlap " + name + " [" + std::to_string(b.begin) + ", " + std::to_string(b.end) +
+                         ")");
+  };
+  clash(out.sample_rows, "regions.sample_rows");
+  clash(out.reference_rows, "regions.reference_rows");
+  r.ticks_file = existing_file(f, "ticks", out.dir, f.string("ticks"));
+  const CsvTable ticks = read_csv(r.ticks_file);
+  r.spec.tick_theta_s_deg = ticks.numbers("theta_s_deg");
+  if (r.spec.tick_theta_s_deg.size() < 3)
+    f.fail("ticks", r.ticks_file.string() + ": at least 3 ticks are needed (column theta_s_deg)");
+  for (double v : r.spec.tick_theta_s_deg)
+    if (std::abs(v) >= 90.0)
+      f.fail("ticks", r.ticks_file.string() + ": a tick at " + format_number(v) +
+                          " deg cannot be seen (|theta_S| < 90)");
+  const geometry::RulerSpec defaults;
+  r.spec.tick_width_mm = f.positive("tick_width_mm", defaults.tick_width_mm);
+  r.spec.paper_reflectance = f.positive("paper_reflectance", defaults.paper_reflectance);
+  if (r.spec.paper_reflectance > 1.0) f.fail("paper_reflectance", "must be at most 1");
+  r.spec.ink_reflectance = f.non_negative("ink_reflectance", defaults.ink_reflectance);
+  if (r.spec.ink_reflectance >= r.spec.paper_reflectance)
+    f.fail("ink_reflectance", "must be below paper_reflectance (dark ticks on white paper)");
+  out.ruler = std::move(r);
+}
+
 }  // namespace
 
 std::vector<fs::path> Manifest::input_files() const {
@@ -231,6 +268,7 @@ std::vector<fs::path> Manifest::input_files() const {
   if (fs::is_regular_file(camera_spec)) out.push_back(camera_spec);
   if (fs::is_regular_file(light_spd_spec)) out.push_back(light_spd_spec);
   if (uncertainty.stated && fs::is_regular_file(uncertainty.source)) out.push_back(uncertainty.source);
+  if (ruler) out.push_back(ruler->ticks_file);
   for (const auto& l : lights)
     for (const auto& im : l.images) {
       out.push_back(im.file);
@@ -261,7 +299,7 @@ Manifest parse_manifest(const std::string& text, const fs::path& path) {
   Fields f(root, src, "");
   f.allow_only({"format", "setup", "camera", "light_spd", "column_stride", "row_average", "clip_sigma",
                 "angle_rows", "max_angle_deg", "irradiance_correction", "regions", "reference", "sensor",
-                "uncertainty", "lights"});
+                "uncertainty", "ruler", "lights"});
   if (f.has("format") && f.string("format") != "photogonio-capture-1")
     f.fail("format", "unknown format (this version reads \"photogonio-capture-1\")");
 
@@ -334,6 +372,7 @@ Manifest parse_manifest(const std::string& text, const fs::path& path) {
   if (m.reference.kind == ReferenceKind::kWhiteOnCylinder && m.sample_rows.begin < m.reference_rows.end &&
       m.reference_rows.begin < m.sample_rows.end)
     throw InputError(src, 0, "regions.reference_rows", "overlaps regions.sample_rows");
+  parse_ruler(f, m);
 
   if (const toml::table* t = f.table("sensor", false)) {
     Fields s(*t, src, "sensor.");

@@ -14,6 +14,7 @@
 
 #include "photogonio/colour/camera.h"
 #include "photogonio/colour/spectrum.h"
+#include "photogonio/geometry/ruler.h"
 #include "photogonio/geometry/setup.h"
 #include "photogonio/geometry/uncertainty.h"
 #include "photogonio/imaging/strip.h"
@@ -75,6 +76,16 @@ struct GeometricUncertainty {
   geometry::SetupSigmas sigmas;
 };
 
+// An angular-ruler strip in the pictures (the manifest's optional [ruler] table, written by
+// `photogonio simulate --ruler`): the printed ruler of the geometry issue's calibration in its
+// own rows, outside both strips. extract does not use it; `photogonio calibrate ruler
+// --manifest` takes its rows and ticks from it.
+struct RulerRegion {
+  RowBand rows;
+  std::filesystem::path ticks_file;  // CSV with a column theta_s_deg (resolved)
+  geometry::RulerSpec spec;          // ticks (from ticks_file), tick width, paper and ink
+};
+
 // Whose rows give a sample's angles.
 enum class AngleRows {
   kStripMean,  // l and v averaged over the strip's rows (default)
@@ -102,6 +113,7 @@ struct Manifest {
   Reference reference;
   SensorSettings sensor;
   GeometricUncertainty uncertainty;
+  std::optional<RulerRegion> ruler;
 
   // Every input file (setup, camera, SPD, images, darks) for provenance and --force checks.
   std::vector<std::filesystem::path> input_files() const;

@@ -51,10 +51,18 @@ std::optional<Eigen::Vector3d> ray_plane(const geometry::CameraModel& cam, doubl
   return cam.centre_mm() + s * d;
 }
 
+// The ruler strip's rows and its pixel-area mean reflectance (row k: image row rows.begin + k).
+struct RulerBand {
+  measure::RowBand rows;
+  Eigen::ArrayXXd reflectance;
+  bool contains(int row) const { return row >= rows.begin && row < rows.end; }
+};
+
 // Signal rates (e⁻/s) of every pixel of one light: rows × width × channels.
 std::vector<double> render_rates(const CaptureSpec& spec, const CameraView& view, int light_index,
                                  int boundary_row, const std::vector<double>& reference_k,
-                                 const std::optional<TileGeometry>& tile) {
+                                 const std::optional<TileGeometry>& tile,
+                                 const std::optional<RulerBand>& ruler) {
   const auto& cam = spec.setup.camera;
   const int w = cam.width_px, h = cam.height_px;
   const std::size_t nch = view.channels().size();
@@ -70,7 +78,13 @@ std::vector<double> render_rates(const CaptureSpec& spec, const CameraView& view
       if (g.hit[k] && pl.lit[k] && g.vz[k] > 0.0 && pl.irradiance_rel[k] > 0.0) idx.push_back(k);
     if (idx.empty()) return;
     Eigen::ArrayXXd beta;
-    if (row < boundary_row) {
+    if (ruler && ruler->contains(row)) {
+      // A neutral print: the same radiance factor in every channel.
+      beta.resize(static_cast<Eigen::Index>(idx.size()), static_cast<Eigen::Index>(nch));
+      for (std::size_t j = 0; j < idx.size(); ++j)
+        beta.row(static_cast<Eigen::Index>(j))
+            .setConstant(ruler->reflectance(row - ruler->rows.begin, g.column[idx[j]]));
+    } else if (row < boundary_row) {
       brdf::DirectionBatch b;
       b.resize(idx.size());
       for (std::size_t j = 0; j < idx.size(); ++j) {
@@ -220,6 +234,17 @@ CaptureResult simulate_capture(const CaptureSpec& spec, const fs::path& dir) {
     tg.centre_mm = *c;
     tile = tg;
   }
+  std::optional<RulerBand> ruler;
+  if (spec.ruler) {
+    validate_ruler(spec.ruler->ruler);
+    if (spec.ruler->supersample < 1 || spec.ruler->supersample > 16)
+      throw InputError("ruler", 0, "supersample", "must be in [1, 16]");
+    RulerBand rb;
+    rb.rows = ruler_rows(*spec.ruler, result.sample_rows, result.reference_rows, cam.height_px);
+    rb.reflectance = ruler_reflectance_band(spec.setup, *spec.ruler, rb.rows);
+    result.ruler_rows = rb.rows;
+    ruler = std::move(rb);
+  }
 
   // Dark frames: one set per exposure time, shared by every light (a lens-cap image).
   std::vector<std::vector<std::string>> dark_names(spec.exposures_s.size());
@@ -241,7 +266,7 @@ CaptureResult simulate_capture(const CaptureSpec& spec, const fs::path& dir) {
   std::ostringstream lights_toml;
   for (std::size_t li = 0; li < spec.setup.lights.size(); ++li) {
     const auto& light = spec.setup.lights[li];
-    const auto rates = render_rates(spec, view, static_cast<int>(li), boundary, ref_k, tile);
+    const auto rates = render_rates(spec, view, static_cast<int>(li), boundary, ref_k, tile, ruler);
     lights_toml << "\n[[lights]]\nid = " << toml_string(light.id) << "\n";
     for (std::size_t e = 0; e < spec.exposures_s.size(); ++e) {
       const double t = spec.exposures_s[e];
@@ -282,8 +307,18 @@ CaptureResult simulate_capture(const CaptureSpec& spec, const fs::path& dir) {
     << "angle_rows = \"strip-mean\"\n\n"
     << "[regions]\n"
     << "sample_rows = [" << result.sample_rows.begin << ", " << result.sample_rows.end << "]\n"
-    << "reference_rows = [" << result.reference_rows.begin << ", " << result.reference_rows.end << "]\n\n"
-    << "[reference]\n";
+    << "reference_rows = [" << result.reference_rows.begin << ", " << result.reference_rows.end << "]\n\n";
+  if (ruler) {
+    const geometry::RulerSpec& r = spec.ruler->ruler;
+    write_text_atomic(dir / "ruler_ticks.csv", ruler_ticks_csv(r));
+    m << "[ruler]                           # for photogonio calibrate ruler (docs/simulate.md)\n"
+      << "rows = [" << ruler->rows.begin << ", " << ruler->rows.end << "]\n"
+      << "ticks = \"ruler_ticks.csv\"\n"
+      << "tick_width_mm = " << format_number(r.tick_width_mm) << "\n"
+      << "paper_reflectance = " << format_number(r.paper_reflectance) << "\n"
+      << "ink_reflectance = " << format_number(r.ink_reflectance) << "\n\n";
+  }
+  m << "[reference]\n";
   if (tile) {
     m << "type = \"flat-tile\"\nradiance_factor = " << format_number(tile->reflectance) << "\n"
       << "centre_mm = [" << format_number(tile->centre_mm.x()) << ", " << format_number(tile->centre_mm.y())
@@ -328,6 +363,15 @@ CaptureResult simulate_capture(const CaptureSpec& spec, const fs::path& dir) {
                        {"gain_e_per_dn", spec.sensor.gain_e_per_dn()}}},
                      {"software", {{"name", "photogonio"}, {"version", kVersion}}},
                      {"provenance", spec.provenance}};
+  if (ruler) {
+    const geometry::RulerSpec& r = spec.ruler->ruler;
+    sim["ruler"] = {{"rows", {ruler->rows.begin, ruler->rows.end}},
+                    {"tick_theta_s_deg", r.tick_theta_s_deg},
+                    {"tick_width_mm", r.tick_width_mm},
+                    {"paper_reflectance", r.paper_reflectance},
+                    {"ink_reflectance", r.ink_reflectance},
+                    {"supersample", spec.ruler->supersample}};
+  }
   write_json_atomic(dir / "simulation.json", sim);
   return result;
 }

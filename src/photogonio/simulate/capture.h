@@ -6,7 +6,8 @@
 //
 // The picture: the sample covers the cylinder's rows above the optical centre's row, the
 // reference white sheet (Lambertian, `reference_factor`) the rows below; rows off the cylinder
-// are black. Each pixel is sampled at its centre:
+// are black; an optional ruler strip (ruler_strip.h) replaces the sample or reference in its own
+// rows. Each pixel is sampled at its centre:
 //   signal_k [e⁻/s] = white_rate · full_well · d_L² · (cos θ_i / |PL|²) · β_k(l, v) · w_k
 // with β_k the camera-channel radiance factor (CameraView), w_k the channel's relative white
 // signal, d_L the light's distance (so a white diffuser facing the light on the axis gives
@@ -25,6 +26,7 @@
 #include "photogonio/measure/manifest.h"
 #include "photogonio/simulate/camera_view.h"
 #include "photogonio/simulate/material.h"
+#include "photogonio/simulate/ruler_strip.h"
 #include "photogonio/simulate/sensor.h"
 
 namespace photogonio::simulate {
@@ -62,6 +64,9 @@ struct CaptureSpec {
   std::optional<FlatTileSpec> flat_tile;  // a tile as the reference instead of the sheet
   int dark_frames = 1;                    // lens-cap frames per exposure time (shared by every light)
   nlohmann::json provenance;              // recorded in simulation.json (the CLI's invocation)
+  // An angular-ruler strip in its own rows (ruler_strip.h); absent: none, the pictures are
+  // exactly those of a capture without a ruler.
+  std::optional<RulerStripSpec> ruler;
 };
 
 struct CaptureResult {
@@ -69,6 +74,7 @@ struct CaptureResult {
   std::vector<std::filesystem::path> images;
   measure::RowBand sample_rows, reference_rows;
   std::vector<double> reference_channel_factor;
+  std::optional<measure::RowBand> ruler_rows;  // with CaptureSpec::ruler
 };
 
 // The default reference sheet's spectrum (Munsell N9/-like).
@@ -76,7 +82,8 @@ colour::Spectrum default_reference_factor();
 
 // Renders the capture into `dir` (which must exist): <light>_<t>s.tif per light and
 // exposure, dark_<t>s[_k].tif, setup.toml, manifest.toml and simulation.json (material,
-// camera, SPD, sensor, seed, provenance).
+// camera, SPD, sensor, seed, provenance); with a ruler also ruler_ticks.csv and the
+// manifest's [ruler] table (rows, ticks file, tick width, paper and ink reflectance).
 CaptureResult simulate_capture(const CaptureSpec& spec, const std::filesystem::path& dir);
 
 // The expected (noise-free) camera signal in electrons per second of one pixel for one light
