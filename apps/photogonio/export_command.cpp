@@ -140,6 +140,10 @@ void run(const Args& a) {
               << (fit.exact ? " (exact mapping)" : "") << "\n";
     for (const auto& w : written) std::cout << "wrote " << w.string() << "\n";
   }
+  if (fit.relative_error > 0.25 && !a.common.quiet)
+    std::cerr << "warning: no Mitsuba BSDF of this form represents the model well (relative error "
+              << 100.0 * fit.relative_error
+              << " %); Mitsuba's picture will differ from `photogonio render`\n";
 }
 
 PHOTOGONIO_COMMAND(

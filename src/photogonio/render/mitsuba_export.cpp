@@ -80,6 +80,8 @@ std::string mitsuba_bsdf_xml(const MitsubaStandIn& s, const std::string& id, int
   const BlendSplit b = blend_split(s);
   std::ostringstream x;
   const std::string id_attr = id.empty() ? "" : " id=\"" + id + "\"";
+  x << pad(indent) << "<!-- f = D/pi + S F D G1 G1/(4 cos cos): effective D = " << rgb_value(s.diffuse)
+    << "; S = " << rgb_value(s.specular) << " -->\n";
   auto diffuse = [&](int in, const std::string& attr) {
     x << pad(in) << "<bsdf type=\"diffuse\"" << attr << ">\n"
       << pad(in + 2) << "<rgb name=\"reflectance\" value=\"" << rgb_value(b.reflectance) << "\"/>\n"
