@@ -138,6 +138,15 @@ TEST(ExportCli, MitsubaSceneAndMerlAlias) {
   EXPECT_NE(r.err.find("--scene"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "c.xml"));
 
+  // Bad input: a missing model, an --out that is not .xml; nothing written.
+  r = run_cli("export mitsuba " + q(dir / "missing.json") + " --out " + q(dir / "m.xml"));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("missing.json"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "m.xml"));
+  r = run_cli("export mitsuba " + q(dir / "ggx.json") + " --out " + q(dir / "m.txt"));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_FALSE(fs::exists(dir / "m.txt"));
+
   // `export merl` is `merl export`.
   r = run_cli("export merl " + q(dir / "lambert.json") + " --quiet --out " + q(dir / "l.binary"));
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -391,6 +391,9 @@ TEST(MitsubaExport, XmlIsWellFormedAndUsesOnlyMitsubaPluginsAndParameters) {
     ASSERT_NE(sensor->child("film"), nullptr);
     EXPECT_EQ(sensor->child("film")->child("integer", "width")->attr.at("value"), "64");
     EXPECT_EQ(e.scene.child("shape")->attr.at("type"), scene == "sphere" ? "sphere" : "ply");
+    const auto* ref = e.scene.child("shape")->child("ref");
+    ASSERT_NE(ref, nullptr);
+    EXPECT_EQ(ref->attr.at("id"), e.scene.child("bsdf")->attr.at("id"));  // the shape uses the material
     const std::map<std::string, std::string> emitter{
         {"studio", "envmap"}, {"uniform", "constant"}, {"point", "point"}, {"directional", "directional"}};
     EXPECT_EQ(e.scene.child("emitter")->attr.at("type"), emitter.at(light));
