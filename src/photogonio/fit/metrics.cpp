@@ -37,8 +37,16 @@ Metrics compute_metrics(const SampleSet& s, const Eigen::ArrayXXd& fe,
     const double ss = diff.col(c).square().sum();
     m.rms.push_back(std::sqrt(ss / static_cast<double>(n)));
     const double norm = s.f_measured.col(c).square().sum();
-    // ΔErr_p (thesis Eq 3.5; relative RMS difference in percent, see metrics.h).
-    m.delta_err_p.push_back(norm > 0.0 ? 100.0 * std::sqrt(ss / norm) : 0.0);
+    m.rel_rms.push_back(norm > 0.0 ? 100.0 * std::sqrt(ss / norm) : 0.0);
+    // ΔErr_p (thesis Eq 3.5): mean relative absolute difference in percent (see metrics.h).
+    double rel_sum = 0.0;
+    long positive = 0;
+    for (Eigen::Index k = 0; k < n; ++k)
+      if (s.f_measured(k, c) > 0.0) {
+        rel_sum += std::abs(diff(k, c)) / s.f_measured(k, c);
+        ++positive;
+      }
+    m.delta_err_p.push_back(positive > 0 ? 100.0 * rel_sum / static_cast<double>(positive) : 0.0);
     // Err (Paper VII Eq 12; cosine-weighted relative error, see metrics.h).
     err_num += (diff.col(c) * s.cos_theta_i).square().sum();
     err_den += (s.f_measured.col(c) * s.cos_theta_i).square().sum();
@@ -75,13 +83,16 @@ Metrics compute_metrics(const SampleSet& s, const Eigen::ArrayXXd& fe,
 
 nlohmann::json metrics_json(const Metrics& m) {
   nlohmann::json j{{"samples", m.samples}, {"err", m.err}, {"delta_err_p_mean_pct", m.delta_err_p_mean}};
-  nlohmann::json rms = nlohmann::json::object(), dep = nlohmann::json::object();
+  nlohmann::json rms = nlohmann::json::object(), dep = nlohmann::json::object(),
+                 rel_rms = nlohmann::json::object();
   for (std::size_t c = 0; c < m.channels.size() && c < m.rms.size(); ++c) {
     rms[m.channels[c]] = m.rms[c];
     dep[m.channels[c]] = m.delta_err_p[c];
+    rel_rms[m.channels[c]] = m.rel_rms[c];
   }
   j["rms"] = rms;
   j["delta_err_p_pct"] = dep;
+  j["rel_rms_pct"] = rel_rms;
   if (m.colour) {
     j["de00"] = {
         {"mean", m.colour->de00_mean}, {"median", m.colour->de00_median}, {"max", m.colour->de00_max}};

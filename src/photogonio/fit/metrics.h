@@ -2,9 +2,11 @@
 // Error figures of a fitted model on a set of samples (issue 6). With f_m measured and f_e
 // estimated f_r of samples p in channel c:
 //   rms_c        = √(mean_p (f_m − f_e)²)                                         [1/sr]
-//   delta_err_p_c = 100 · √(Σ_p (f_m − f_e)²) / √(Σ_p f_m²)                      [%]
-//     the thesis's relative error ΔErr_p (thesis Eq 3.5), taken here as the relative RMS
-//     difference in percent (its exact form was not available: see docs/fit.md)
+//   delta_err_p_c = 100/P · Σ_p |f_m − f_e| / f_m   over the P samples with f_m > 0   [%]
+//     the thesis's relative error ΔErr_p (thesis Eq 3.5), in the same form as the gonio
+//     module's comparison (gonio/comparison.h), so that one name has one meaning
+//   rel_rms_c    = 100 · √(Σ_p (f_m − f_e)²) / √(Σ_p f_m²)                        [%]
+//     the relative RMS difference, less sensitive to the darkest samples
 //   err          = √(Σ_p Σ_c [(f_m − f_e) cos θ_i]² / Σ_p Σ_c [f_m cos θ_i]²)      [1]
 //     the cosine-weighted relative error Err of Paper VII Eq 12 (same caveat)
 //   with M̂: ΔE00 mean/median/max of Lab(M̂ π f_m) vs Lab(M̂ π f_e) relative to M̂·1, and
@@ -31,6 +33,7 @@ struct Metrics {
   std::vector<std::string> channels;
   std::vector<double> rms;          // per channel, 1/sr
   std::vector<double> delta_err_p;  // per channel, %
+  std::vector<double> rel_rms;      // per channel, %
   double delta_err_p_mean = 0.0;    // mean over channels, %
   double err = 0.0;
   std::optional<ColourErrors> colour;
