@@ -496,6 +496,44 @@ TEST(MitsubaExport, ReportedErrorIsWhatMitsubasBsdfAchievesOnFreshDirections) {
   }
 }
 
+TEST(MitsubaExport, GgxModelAndMitsubaGgxConductorDifferOnlyInMaskingAndFresnel) {
+  // The direct mapping (α of the model, specular_reflectance 1, η from f0, k = 0) before any
+  // fitting: Mitsuba's roughconductor / the model's GGX = [G₁(l) G₁(v) F_exact] / [G₂ F_Schlick]
+  // with the height-correlated G₂ = 1/(1 + Λ(l) + Λ(v)) (Heitz 2014, Eq 99), Λ(θ) = (−1 +
+  // √(1 + α² tan²θ))/2 (Eq 86) and G₁ = 1/(1 + Λ); equal at normal incidence.
+  const double alpha = 0.3, f0 = 0.5;
+  const auto model =
+      brdf::make_model({{"model", "ggx"}, {"params", {{"kd", 0.0}, {"f0", f0}, {"alpha", alpha}}}}, "test");
+  Mitsuba m;
+  m.weight = 1.0;
+  m.has_conductor = true;
+  m.distribution = "ggx";
+  m.alpha = alpha;
+  m.unit_fresnel = false;
+  m.specular = {1, 1, 1};
+  const double eta = (1.0 + std::sqrt(f0)) / (1.0 - std::sqrt(f0));
+  m.eta = {eta, eta, eta};
+  m.k = {0, 0, 0};
+  auto lambda = [&](double t) {
+    return 0.5 * (-1.0 + std::sqrt(1.0 + alpha * alpha * std::tan(t) * std::tan(t)));
+  };
+  for (const auto& [ti, pi, to, po] : std::vector<std::array<double, 4>>{
+           {0.0, 0.0, 0.0, 0.0}, {1.0, 0.0, 1.0, kPi}, {0.4, 0.3, 1.2, 2.5}, {1.3, 1.0, 0.2, -1.5}}) {
+    const Eigen::Vector3d l(std::sin(ti) * std::cos(pi), std::sin(ti) * std::sin(pi), std::cos(ti));
+    const Eigen::Vector3d v(std::sin(to) * std::cos(po), std::sin(to) * std::sin(po), std::cos(to));
+    const double f_model = model->eval_one(l, v)[0];
+    const double c = v.dot((l + v).normalized());
+    const double schlick = f0 + (1.0 - f0) * std::pow(1.0 - c, 5);
+    const double li = lambda(ti), lo = lambda(to);
+    const double ratio = (1.0 / ((1.0 + li) * (1.0 + lo))) * fresnel_moeller(c, eta, 0.0) /
+                         ((1.0 / (1.0 + li + lo)) * schlick);
+    EXPECT_NEAR(mitsuba_f(m, ti, pi, to, po, 0), ratio * f_model, 1e-12 * f_model) << ti << " " << to;
+    if (ti == 0.0 && to == 0.0) {
+      EXPECT_NEAR(mitsuba_f(m, ti, pi, to, po, 0), f_model, 1e-12 * f_model);
+    }
+  }
+}
+
 TEST(MitsubaExport, GgxConductorFresnelMatchesF0AtNormalIncidence) {
   const auto e = export_model(
       {{"model", "ggx"}, {"params", {{"kd", {0, 0, 0}}, {"f0", {0.9, 0.5, 0.04}}, {"alpha", 0.3}}}});
