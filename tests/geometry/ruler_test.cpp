@@ -94,6 +94,27 @@ TEST(Ruler, RefinementBringsAPerturbedSetupFromDegreesToAFifthOfADegree) {
   }
 }
 
+// A nominal radius smaller than the true one: the outermost found ticks miss the nominal
+// cylinder. They are counted as unmatched, and the figures of the rest stay finite.
+TEST(Ruler, TicksOffTheNominalCylinderAreCountedNotNan) {
+  geometry::Setup truth = default_setup({0.0});
+  geometry::Setup nominal = truth;
+  nominal.cylinder.radius_mm = 54.0;
+  const int r0 = static_cast<int>(nominal.camera.principal_y_px) - kBandHalf + 1;
+  const RulerSpec ruler = ruler_every(5.0, 85.0);
+  const Eigen::ArrayXXd img = render_ruler_image(truth, ruler, {r0, r0 + 2 * kBandHalf, 4, 1.0, 0.005, 0.02, 3});
+  const auto ticks = find_ticks(img, 0, 2 * kBandHalf);
+  const RulerCalibration cal =
+      calibrate_ruler(nominal, ticks, ruler.tick_theta_s_deg, nominal.camera.principal_y_px);
+  EXPECT_TRUE(std::isfinite(cal.before.rms_deg));
+  EXPECT_TRUE(std::isfinite(cal.after_offset.rms_deg));
+  EXPECT_GT(cal.before.rms_deg, 1.0);
+  EXPECT_LT(cal.after_refine.rms_deg, 0.2);
+  // Every found tick is either in the figures or counted as unmatched.
+  EXPECT_EQ(cal.before.ticks.size() + static_cast<std::size_t>(cal.before.unmatched_found), ticks.size());
+  EXPECT_GT(cal.before.unmatched_found, 0);
+}
+
 TEST(Ruler, BadBandsAndBlankImagesAreInputErrors) {
   Eigen::ArrayXXd img = Eigen::ArrayXXd::Constant(10, 50, 0.8);
   EXPECT_THROW(find_ticks(img, 5, 20), InputError);

@@ -255,12 +255,21 @@ RulerComparison compare_ruler(const Setup& setup, const std::vector<FoundTick>& 
 
 RulerComparison recompare_ruler(const Setup& setup, const std::vector<TickMatch>& pairs, double row_px) {
   const CameraModel cam(setup.camera);
-  std::vector<TickMatch> m = pairs;
-  for (TickMatch& t : m) {
+  std::vector<TickMatch> m;
+  int missed = 0;  // pairs whose column misses this setup's cylinder (e.g. a smaller radius)
+  for (TickMatch t : pairs) {
     t.theta_s_model_deg = model_theta_s_deg(cam, setup.cylinder.radius_mm, t.column_px, row_px);
+    if (!std::isfinite(t.theta_s_model_deg)) {
+      ++missed;
+      continue;
+    }
     t.error_deg = t.theta_s_model_deg - t.theta_s_true_deg;
+    m.push_back(t);
   }
-  return summarise(std::move(m));
+  if (m.empty()) throw InputError("ruler: no matched tick lies on the cylinder of this setup");
+  RulerComparison r = summarise(std::move(m));
+  r.unmatched_found = missed;
+  return r;
 }
 
 namespace {
@@ -410,12 +419,12 @@ RulerCalibration calibrate_ruler(const Setup& setup, const std::vector<FoundTick
   cal.refined = current;
   validate_setup(cal.refined, "refined setup");
   cal.after_refine = recompare_ruler(cal.refined, pairs, row_px);
-  cal.after_refine.unmatched_found = static_cast<int>(found.size() - pairs.size());
+  cal.after_refine.unmatched_found += static_cast<int>(found.size() - pairs.size());
   // The nominal setup's errors on the final pairs (nearest matching can mistake a tick for its
   // neighbour when the nominal setup is degrees off). (a) The thesis's constant offset
   // (Paper IV Table 1): subtract the mean error.
   cal.before = recompare_ruler(setup, pairs, row_px);
-  cal.before.unmatched_found = cal.after_refine.unmatched_found;
+  cal.before.unmatched_found += cal.after_refine.unmatched_found;
   cal.offset_deg = cal.before.mean_offset_deg;
   std::vector<TickMatch> offset_pairs = cal.before.ticks;
   for (TickMatch& t : offset_pairs) {
@@ -423,7 +432,7 @@ RulerCalibration calibrate_ruler(const Setup& setup, const std::vector<FoundTick
     t.error_deg -= cal.offset_deg;
   }
   cal.after_offset = summarise(offset_pairs);
-  cal.after_offset.unmatched_found = cal.after_refine.unmatched_found;
+  cal.after_offset.unmatched_found = cal.before.unmatched_found;
   return cal;
 }
 

@@ -80,7 +80,8 @@ struct RulerComparison {
 // the tick spacing) at image row `row_px`; throws InputError when fewer than 3 match.
 RulerComparison compare_ruler(const Setup& setup, const std::vector<FoundTick>& found,
                               const std::vector<double>& tick_theta_s_deg, double row_px);
-// The errors of given pairs under another setup (after calibration).
+// The errors of given pairs under another setup (after calibration); pairs whose column misses
+// that setup's cylinder are left out and counted in unmatched_found.
 RulerComparison recompare_ruler(const Setup& setup, const std::vector<TickMatch>& pairs, double row_px);
 
 struct RulerRefineOptions {
