@@ -65,6 +65,12 @@ nlohmann::json constraints_json(const ParamConstraints& c) {
   return j;
 }
 
+ParamConstraints in_plane_constraints(const std::string& model_name) {
+  ParamConstraints c;
+  if (model_name == "lafortune") c.tied.emplace_back("lobes[0].cx", "lobes[0].cy");
+  return c;
+}
+
 std::string status_name(ParamStatus s) {
   switch (s) {
     case ParamStatus::free:

@@ -39,6 +39,7 @@ PipelineOutput fit_and_report(const measure::SampleTable& table,
   tbb::parallel_for(std::size_t{0}, o.models.size(), [&](std::size_t i) {
     FitOptions fo;
     fo.model = o.models[i];
+    fo.constraints = in_plane_constraints(fo.model);
     fo.cost = o.cost;
     fo.optimizer = o.optimizer;
     fo.train_lights = o.train_lights;

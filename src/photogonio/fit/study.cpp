@@ -261,6 +261,8 @@ StudyResult run_study(const measure::SampleTable& table, const StudyOptions& o, 
     const Job& j = *todo[i];
     FitOptions fo = o.base;
     fo.model = j.model;
+    if (fo.constraints.fixed.empty() && fo.constraints.tied.empty())
+      fo.constraints = in_plane_constraints(fo.model);
     fo.cost = j.cost;
     fo.optimizer.kind = j.optimizer;
     fo.optimizer.seed = j.seed;
