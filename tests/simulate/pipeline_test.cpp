@@ -37,10 +37,13 @@ Comparison run(const std::string& material_name, bool noise, std::uint64_t seed,
   spec.sensor = SensorModel::from_name(noise ? "default" : "none");
   if (!noise) {
     // Without noise the only error left is the ADC's rounding, a bias that row averaging
-    // cannot remove; a 16-bit ADC keeps it below 0.2 % for the darkest usable channel (the
-    // blue of gold under illuminant A at θ_i ≈ 70°; with 14 bits it reaches 1.2 %).
-    spec.sensor.bits = bits;
-    spec.sensor.black_level_dn = bits == 16 ? 2048.0 : 512.0;
+    // cannot remove; the noiseless sensor's 16-bit ADC keeps it below 0.4 % for the darkest
+    // usable channel (the blue of gold under illuminant A at θ_i ≈ 70°; 14 bits: 1.2 %).
+    EXPECT_EQ(spec.sensor.bits, 16);
+    if (bits != 16) {
+      spec.sensor.bits = bits;
+      spec.sensor.black_level_dn = 512.0;
+    }
   }
   spec.seed = seed;
   if (flat_tile) spec.flat_tile = FlatTileSpec{};

@@ -12,7 +12,11 @@ SensorModel SensorModel::from_name(const std::string& name) {
   SensorModel s;
   if (name == "default") return s;
   if (name == "none") {
+    // An ideal sensor: no shot, dark or read noise, and a 16-bit ADC so that the rounding left
+    // stays below 0.4 % in the darkest usable channel (docs/simulate.md; 14 bits: 1.2 %).
     s.noise = false;
+    s.bits = 16;
+    s.black_level_dn = 2048.0;
     return s;
   }
   throw InputError("--noise", 0, "", "must be 'default' or 'none', not '" + name + "'");

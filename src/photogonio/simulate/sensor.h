@@ -26,7 +26,7 @@ struct SensorModel {
   double full_scale_dn() const { return white_level_dn() - black_level_dn; }
   double gain_e_per_dn() const { return full_well_e / full_scale_dn(); }
 
-  // "default" (the values above) or "none" (same sensor, noise off).
+  // "default" (the values above) or "none" (noise off, 16-bit ADC with black level 2048).
   static SensorModel from_name(const std::string& name);
 
   // The raw DN (black level included) of one pixel with `signal_e` expected photo-electrons.
