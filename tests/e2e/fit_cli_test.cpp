@@ -211,5 +211,35 @@ TEST_F(FitCli, RunWritesSamplesFitsSummaryPlotsAndReport) {
   EXPECT_TRUE(fs::exists(out / "FIT_ward.json"));
 }
 
+// photogonio demo on a tiny scale: one material, two models, a few rows and small renders.
+TEST(DemoCli, SimulatesFitsRendersAndReports) {
+  const fs::path out = test::temp_dir("demo_cli") / "demo";
+  const std::string args =
+      "demo --materials red --models lambert,ward --rows 16 --stride 32 --render-px 24 "
+      "--render-spp 2 --optimizer ga --out " +
+      q(out) + " --quiet";
+  auto r = test::run_cli(args);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f :
+       {"README.md", "red/samples.csv", "red/FIT_lambert.json", "red/FIT_ward.json", "red/summary.md",
+        "red/report.html", "red/capture/manifest.toml", "red/renders/side_by_side.png", "red/renders/red.exr",
+        "red/renders/delta_e_ward.png"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const auto cmp = read_json(out / "red" / "renders" / "comparison.json");
+  ASSERT_EQ(cmp.at("fits").size(), 2u);
+  for (const auto& f : cmp.at("fits")) {
+    const double de = f.at("delta_e00_mean").get<double>();
+    EXPECT_TRUE(std::isfinite(de) && de > 0.0) << f.dump();
+  }
+  EXPECT_NE(read_text(out / "README.md").find("mean ΔE00 against the truth"), std::string::npos);
+  // The same output again needs --force; a bad render size is refused before anything is made.
+  r = test::run_cli(args);
+  EXPECT_NE(r.exit_code, 0);
+  r = test::run_cli("demo --materials red --render-px -1 --out " + q(out.parent_path() / "bad") + " --quiet");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--render-px"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out.parent_path() / "bad"));
+}
+
 }  // namespace
 }  // namespace photogonio

@@ -1,9 +1,11 @@
 #include "support/test_support.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <vector>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,12 +18,31 @@ fs::path shared_data(const std::string& name) { return fs::path(PHOTOGONIO_SHARE
 
 fs::path cli_path() { return fs::path(PHOTOGONIO_CLI); }
 
+namespace {
+// Every directory temp_dir made, removed when the test program ends (set
+// PHOTOGONIO_KEEP_TEST_DIRS to keep them for a look after a failure).
+struct TempDirs {
+  std::vector<fs::path> made;
+  ~TempDirs() {
+    if (std::getenv("PHOTOGONIO_KEEP_TEST_DIRS")) return;
+    std::error_code ec;
+    for (const auto& d : made) fs::remove_all(d, ec);
+  }
+};
+TempDirs& temp_dirs() {
+  static TempDirs dirs;
+  return dirs;
+}
+}  // namespace
+
 fs::path temp_dir(const std::string& tag) {
   static int counter = 0;
-  const fs::path dir = fs::temp_directory_path() /
-                       ("photogonio-test-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("photogonio-test-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   fs::remove_all(dir);
   fs::create_directories(dir);
+  temp_dirs().made.push_back(dir);
   return dir;
 }
 

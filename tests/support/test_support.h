@@ -10,7 +10,8 @@ namespace photogonio::test {
 std::filesystem::path shared_data(const std::string& name);
 // The built photogonio executable.
 std::filesystem::path cli_path();
-// A fresh empty directory under the system temp dir, unique to this test.
+// A fresh empty directory under the system temp dir, unique to this test; removed when the
+// test program ends (unless PHOTOGONIO_KEEP_TEST_DIRS is set).
 std::filesystem::path temp_dir(const std::string& tag);
 
 struct CliResult {
