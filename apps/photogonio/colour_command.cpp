@@ -234,7 +234,8 @@ bool plot_histogram(const fs::path& dir) {
      << "set output '" << (dir / "histogram.png").string() << "'\n"
      << "set datafile separator ','\nset key autotitle columnhead\n"
      << "set style data histograms\nset style fill solid 0.8 border -1\nset boxwidth 0.4\n"
-     << "set xlabel 'colour difference'\nset ylabel 'patches'\nset xrange [0:*]\nset yrange [0:*]\nset offsets 0,0,1,0\n"
+     << "set xlabel 'colour difference'\nset ylabel 'patches'\nset xrange [0:*]\nset yrange [0:*]\nset "
+        "offsets 0,0,1,0\n"
      << "set title 'ColorChecker: ΔE*ab and ΔE00 per patch'\n"
      << "plot '" << (dir / "histogram.csv").string()
      << "' using ($1+0.5*($2-$1)-0.2*($2-$1)):3 with boxes title 'ΔE*ab', '' using "

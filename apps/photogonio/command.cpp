@@ -26,7 +26,8 @@ void add_json_option(CLI::App& cmd, CommonOptions& o) {
   cmd.add_flag("--json", o.json, "print the summary as JSON on standard output");
 }
 void add_seed_option(CLI::App& cmd, CommonOptions& o) {
-  cmd.add_option("--seed", o.seed, "seed of every random process (recorded in the output)")->capture_default_str();
+  cmd.add_option("--seed", o.seed, "seed of every random process (recorded in the output)")
+      ->capture_default_str();
 }
 
 namespace {

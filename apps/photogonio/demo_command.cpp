@@ -39,15 +39,20 @@ struct DemoArgs {
 nlohmann::json render_comparison(const std::string& material, const simulate::CaptureSpec& spec,
                                  const std::filesystem::path& dir, const fit::PipelineOutput& out,
                                  const DemoArgs& a, const nlohmann::json& provenance) {
-  std::vector<render::ComparisonEntry> entries{
-      {material,
-       std::make_shared<cli::SimulatorReflectance>(simulate::make_material(material), spec.camera,
-                                                   colour::illuminant_from_spec(spec.light_spd_spec))}};
+  auto truth = std::make_shared<cli::SimulatorReflectance>(simulate::make_material(material), spec.camera,
+                                                           colour::illuminant_from_spec(spec.light_spd_spec));
+  std::vector<render::ComparisonEntry> entries{{material, truth}};
   for (const auto& f : out.fits) {
     std::string label = f.stem().string();
     if (label.rfind("FIT_", 0) == 0) label = label.substr(4);
     entries.push_back({label, render::load_reflectance((dir / f).string())});
   }
+  // The truth draws its directions like the first fit with a lobe sampler of its own.
+  for (std::size_t i = 1; i < entries.size(); ++i)
+    if (entries[i].material->sampling_name() != "cosine") {
+      truth->set_sampling_proxy(entries[i].material);
+      break;
+    }
   render::SceneOptions so;
   so.width_px = so.height_px = a.render_px;
   so.lighting.kind = "studio";

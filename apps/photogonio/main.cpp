@@ -13,8 +13,9 @@
 int main(int argc, char** argv) {
   using namespace photogonio;
   cli::set_invocation(command_line(argc, argv));
-  CLI::App app{"photogonio: BRDF measurement of flexible samples wrapped on a cylinder, "
-               "from one camera and one lamp"};
+  CLI::App app{
+      "photogonio: BRDF measurement of flexible samples wrapped on a cylinder, "
+      "from one camera and one lamp"};
   app.set_version_flag("--version,-V", std::string("photogonio ") + kVersion);
   app.require_subcommand(1);
   app.fallthrough(false);

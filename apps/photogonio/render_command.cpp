@@ -58,14 +58,6 @@ struct Args {
   bool background = true;
 };
 
-std::shared_ptr<const render::Reflectance> load_material(const std::string& spec, const Args& a) {
-  if (is_builtin(spec))
-    return std::make_shared<SimulatorReflectance>(simulate::make_material(spec),
-                                                  simulate::camera_choice(a.camera),
-                                                  colour::illuminant_from_spec(a.spd));
-  return render::load_reflectance(spec);
-}
-
 std::string label_of(const std::string& spec, const render::Reflectance& r) {
   if (is_builtin(spec)) return spec;
   const auto d = r.description();
@@ -121,7 +113,14 @@ void run(const Args& a) {
   render::DisplayOptions display;
   display.tone_map = render::parse_tone_map(a.tonemap);
 
-  auto truth = load_material(a.material, a);
+  // A built-in material is kept as such, so that it can borrow a fit's sampler below.
+  std::shared_ptr<SimulatorReflectance> builtin;
+  if (is_builtin(a.material))
+    builtin = std::make_shared<SimulatorReflectance>(simulate::make_material(a.material),
+                                                     simulate::camera_choice(a.camera),
+                                                     colour::illuminant_from_spec(a.spd));
+  const std::shared_ptr<const render::Reflectance> truth =
+      builtin ? builtin : render::load_reflectance(a.material);
   const render::Scene probe = make(truth);
   display.exposure = std::pow(2.0, a.exposure_ev) / probe.white_radiance();
   const auto colour = render::make_colour_transform(mode, truth->channels(), matrix);
@@ -163,6 +162,14 @@ void run(const Args& a) {
       if (e.label == label) label = fs::path(f).stem().string();
     entries.push_back({label, m});
   }
+  // A built-in truth has no sampler of its own: it draws like the first fit that has one.
+  if (builtin)
+    for (std::size_t i = 1; i < entries.size(); ++i)
+      if (entries[i].material->sampling_name() != "cosine") {
+        builtin->set_sampling_proxy(entries[i].material);
+        meta["material_sampling"] = builtin->sampling_name();
+        break;
+      }
   render::ComparisonResult result;
   for (const auto& e : entries) {
     result.labels.push_back(e.label);

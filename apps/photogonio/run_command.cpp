@@ -3,11 +3,11 @@
 #include <iostream>
 
 #include "command.h"
-#include "photogonio/report/report.h"
 #include "fit_options.h"
 #include "photogonio/core/output.h"
 #include "photogonio/core/provenance.h"
 #include "photogonio/fit/pipeline.h"
+#include "photogonio/report/report.h"
 
 namespace {
 

@@ -1,6 +1,9 @@
 #pragma once
 // A built-in simulator material as the renderer's Reflectance (shared by `render` and `demo`):
-// the material as its camera sees it under the light's SPD, f = β/π per camera channel.
+// the material as its camera sees it under the light's SPD, f = β/π per camera channel. It
+// has no sampling of its own; given a proxy (e.g. a model fitted to it), it draws directions
+// with the proxy's sample()/pdf(), which keeps the estimate unbiased (the density is exact) and
+// follows the lobe far better than cosine sampling.
 #include <cmath>
 #include <memory>
 #include <string>
@@ -32,8 +35,20 @@ class SimulatorReflectance final : public render::Reflectance {
                      : 0.0;
   }
   std::string description() const override { return "simulator material " + material_->name(); }
+  void set_sampling_proxy(std::shared_ptr<const render::Reflectance> proxy) { proxy_ = std::move(proxy); }
+  bool sample(const Eigen::Vector3d& v, double u1, double u2, Eigen::Vector3d& l,
+              double& pdf) const override {
+    return proxy_ ? proxy_->sample(v, u1, u2, l, pdf) : render::Reflectance::sample(v, u1, u2, l, pdf);
+  }
+  double pdf(const Eigen::Vector3d& v, const Eigen::Vector3d& l) const override {
+    return proxy_ ? proxy_->pdf(v, l) : render::Reflectance::pdf(v, l);
+  }
+  std::string sampling_name() const override {
+    return proxy_ ? "that of " + proxy_->description() + " (" + proxy_->sampling_name() + ")" : "cosine";
+  }
 
  private:
+  std::shared_ptr<const render::Reflectance> proxy_;
   std::unique_ptr<simulate::Material> material_;
   simulate::CameraView view_;
   std::vector<std::string> channels_;

@@ -13,11 +13,12 @@ PHOTOGONIO_COMMAND("version", "print the version of photogonio and of its librar
   auto opts = std::make_shared<photogonio::cli::CommonOptions>();
   photogonio::cli::add_json_option(cmd, *opts);
   cmd.callback([opts] {
-    nlohmann::json j{{"photogonio", photogonio::kVersion},
-                     {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
-                                   std::to_string(EIGEN_MINOR_VERSION)},
-                     {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
-                                           std::to_string(NLOHMANN_JSON_VERSION_MINOR)}};
+    nlohmann::json j{
+        {"photogonio", photogonio::kVersion},
+        {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                      std::to_string(EIGEN_MINOR_VERSION)},
+        {"nlohmann_json",
+         std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." + std::to_string(NLOHMANN_JSON_VERSION_MINOR)}};
     if (opts->json)
       std::cout << j.dump(2) << "\n";
     else

@@ -8,6 +8,7 @@
 #include "photogonio/brdf/lobe_math.h"
 #include "photogonio/brdf/microfacet.h"
 #include "photogonio/brdf/models.h"
+#include "photogonio/brdf/sampling.h"
 #include "photogonio/brdf/specs.h"
 #include "photogonio/core/units.h"
 
@@ -55,6 +56,41 @@ class Abc final : public Model {
         f(i, static_cast<Eigen::Index>(ch)) = kd[ch] + a[ch] * dd * ff * common;
       }
     }
+  }
+
+ protected:
+  // The lobe's share of the draws: its albedo at normal incidence, ≈ 8 A F0 ∫₀¹ D dμ with G ≈ 1
+  // and μ ≈ 1 over the lobe (l = reflect(n, h): dω_l = 4μ dω_h), against the mean kd.
+  double lobe_sampling_weight() const override {
+    const double eta = mean_value(4);
+    const double f0 = (eta - 1.0) * (eta - 1.0) / ((eta + 1.0) * (eta + 1.0));
+    return lobe_mix_weight(mean_value(0), 8.0 * mean_value(1) * f0 * lobe_norm(mean_value(2), mean_value(3)));
+  }
+  // Half vectors with density ∝ D(μ) = (1 + B(1 − μ))^−C per solid angle (Löw et al. 2012, Eq 9),
+  // μ = cos θ_h, by inverting its CDF in x = 1 − μ in closed form; φ_h uniform.
+  Eigen::Vector3d sample_lobe(const Eigen::Vector3d& v, double u1, double u2) const override {
+    const double b = mean_value(2), c = mean_value(3);
+    const double y = u1 * lobe_norm(b, c) * b;  // B · CDF(x)
+    const double one_c = 1.0 - c;
+    const double x =
+        std::abs(one_c) < 1e-12 ? std::expm1(y) / b : std::expm1(std::log1p(y * one_c) / one_c) / b;
+    const Eigen::Vector3d h = half_from_angles(1.0 - std::clamp(x, 0.0, 1.0), 2.0 * kPi * u2);
+    return reflect(v, h);
+  }
+  double lobe_pdf(const Eigen::Vector3d& v, const Eigen::Vector3d& l) const override {
+    const Eigen::Vector3d h = (l + v).normalized();
+    if (!(h.z() > 0.0)) return 0.0;
+    const double b = mean_value(2), c = mean_value(3);
+    const double pdf_h = std::pow(1.0 + b * (1.0 - h.z()), -c) / (2.0 * kPi * lobe_norm(b, c));
+    return half_to_light_pdf(pdf_h, v, h);
+  }
+
+ private:
+  // Z = ∫₀¹ (1 + B x)^−C dx = ((1 + B)^(1−C) − 1) / (B (1 − C))  (ln(1 + B)/B for C = 1).
+  static double lobe_norm(double b, double c) {
+    const double one_c = 1.0 - c;
+    if (std::abs(one_c) < 1e-12) return std::log1p(b) / b;
+    return std::expm1(one_c * std::log1p(b)) / (b * one_c);
   }
 };
 
