@@ -14,7 +14,7 @@ using photogonio::test::run_cli;
 
 namespace {
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+using photogonio::test::q;
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 

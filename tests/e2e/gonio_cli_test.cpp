@@ -14,12 +14,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+using test::q;
 
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
+using test::read_json;
 
 class GonioCli : public ::testing::Test {
  protected:
@@ -28,8 +25,8 @@ class GonioCli : public ::testing::Test {
     // The same virtual material measured by both virtual instruments.
     auto r = test::run_cli("reference simulate --material red --out " + q(dir_ / "gcms.csv") + " --quiet");
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    r = test::run_cli("reference simulate --material red --instrument lambda-1050 --out " + q(dir_ / "lambda.csv") +
-                      " --quiet");
+    r = test::run_cli("reference simulate --material red --instrument lambda-1050 --out " +
+                      q(dir_ / "lambda.csv") + " --quiet");
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   static fs::path dir_;
@@ -37,8 +34,8 @@ class GonioCli : public ::testing::Test {
 fs::path GonioCli::dir_;
 
 TEST_F(GonioCli, ReferenceToSamplesThenCompareTwoInstruments) {
-  auto r = test::run_cli("reference to-samples " + q(dir_ / "lambda.csv") + " --sensitivities generic --spd A --out " +
-                         q(dir_ / "lambda_samples.csv"));
+  auto r = test::run_cli("reference to-samples " + q(dir_ / "lambda.csv") +
+                         " --sensitivities generic --spd A --out " + q(dir_ / "lambda_samples.csv"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_TRUE(fs::exists(dir_ / "lambda_samples.csv.json"));
   // The LAMBDA 1050's points lie on the GCMS-3B's grid: the spline passes through them, so the two
@@ -92,7 +89,8 @@ TEST_F(GonioCli, BadInputFailsCleanly) {
                          q(dir_ / "gcms_rgb.csv") + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const fs::path out = dir_ / "never";
-  r = test::run_cli("compare " + q(dir_ / "gcms_rgb.csv") + " --reference " + q(dir_ / "gcms.csv") + " --out " + q(out));
+  r = test::run_cli("compare " + q(dir_ / "gcms_rgb.csv") + " --reference " + q(dir_ / "gcms.csv") +
+                    " --out " + q(out));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--sensitivities"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));

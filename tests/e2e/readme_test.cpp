@@ -31,7 +31,8 @@ TEST(Readme, DocumentsEverySubcommandWithAnExample) {
   ASSERT_GT(commands.size(), 1u);
   const std::string text = readme();
   for (const auto& [path, description] : commands.items())
-    EXPECT_NE(text.find("photogonio " + path), std::string::npos) << "README lacks an example of 'photogonio " << path << "'";
+    EXPECT_NE(text.find("photogonio " + path), std::string::npos)
+        << "README lacks an example of 'photogonio " << path << "'";
 }
 
 TEST(Cli, VersionAndHelpAndErrors) {

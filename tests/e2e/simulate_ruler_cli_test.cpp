@@ -31,7 +31,7 @@ std::string setup_toml(double radius_mm, double distance_mm, double focal_px, do
   return s.str();
 }
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+using test::q;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);

@@ -61,12 +61,7 @@ Captured capture(const std::string& tag, const geometry::Setup& setup, std::opti
   return c;
 }
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::read_text;
 
 TEST(RulerStrip, OnlyItsRowsChangeAndTheDefaultCaptureHasNone) {
   const auto material = make_material("red");

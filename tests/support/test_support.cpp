@@ -46,6 +46,20 @@ fs::path temp_dir(const std::string& tag) {
   return dir;
 }
 
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
 namespace {
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);

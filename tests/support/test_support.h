@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 namespace photogonio::test {
 
 // ../shared/data/<name> (published tables; read by tests only).
@@ -13,6 +15,11 @@ std::filesystem::path cli_path();
 // A fresh empty directory under the system temp dir, unique to this test; removed when the
 // test program ends (unless PHOTOGONIO_KEEP_TEST_DIRS is set).
 std::filesystem::path temp_dir(const std::string& tag);
+// A path in single quotes for a shell command line (run_cli).
+std::string q(const std::filesystem::path& p);
+// A whole file as bytes (binary read), and a JSON file parsed.
+std::string read_text(const std::filesystem::path& p);
+nlohmann::json read_json(const std::filesystem::path& p);
 
 struct CliResult {
   int exit_code;
