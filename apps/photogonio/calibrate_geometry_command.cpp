@@ -20,6 +20,7 @@
 #include "photogonio/geometry/projector.h"
 #include "photogonio/geometry/ruler.h"
 #include "photogonio/geometry/setup.h"
+#include "photogonio/imaging/image_io.h"
 #include "photogonio/measure/manifest.h"
 
 namespace {
@@ -41,9 +42,13 @@ Eigen::ArrayXXd read_grey_image(const fs::path& path, double& saturation_level) 
     case CV_8U:
       saturation_level = 255;
       break;
-    case CV_16U:
+    case CV_16U: {
+      // A photogonio TIFF states its ADC's white level (e.g. 16383 for 14 bits).
       saturation_level = 65535;
+      const double white = imaging::read_image_header(path).meta.white_level_dn;
+      if (std::isfinite(white) && white > 0) saturation_level = std::min(65535.0, white);
       break;
+    }
     default:
       saturation_level = std::numeric_limits<double>::infinity();
       break;

@@ -192,5 +192,18 @@ TEST_F(SimulateRuler, WithoutTheOptionThereIsNoRulerAndBadRowsAreRefused) {
   EXPECT_NE(slurp(dir_ / "csv" / "manifest.toml").find("rows = [2, 8]"), std::string::npos);
 }
 
+// A ruler shot saturated at the 14-bit ADC's white level (16383, stated in the TIFF) is refused,
+// not calibrated on clipped ticks.
+TEST_F(SimulateRuler, ASaturatedRulerImageIsRefused) {
+  const auto r = test::run_cli("simulate --material munsell-white --setup " + q(dir_ / "truth.toml") +
+                               " --exposures 4 --quiet --ruler --out " + q(dir_ / "bright"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto c = test::run_cli("calibrate ruler " + q(dir_ / "bright" / "L0_4s.tif") + " --manifest " +
+                               q(dir_ / "bright" / "manifest.toml") + " --out " + q(dir_ / "bright.json"));
+  EXPECT_EQ(c.exit_code, 2);
+  EXPECT_NE(c.err.find("saturated"), std::string::npos) << c.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bright.json"));
+}
+
 }  // namespace
 }  // namespace photogonio
