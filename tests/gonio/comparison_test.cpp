@@ -101,6 +101,28 @@ TEST(Comparison, InstrumentAndCaptureAgreeWithinTheStatedUncertainty) {
   EXPECT_LT(worst, 0.02);
 }
 
+// A SampleTable whose u_β already includes the geometric part (extract with stated sigmas)
+// gets no second angle term.
+TEST(Comparison, TheAngleTermIsNotAddedTwice) {
+  const Fixture f;
+  measure::SampleTable samples = f.capture(f.nominal, 0.0);
+  const Comparison with_term = compare(samples, f.reference, CompareOptions{});
+  double max_u_angle = 0.0;
+  for (const auto& s : with_term.samples)
+    if (s.used) max_u_angle = std::max(max_u_angle, s.u_angle.maxCoeff());
+  EXPECT_GT(max_u_angle, 0.0);
+  EXPECT_FALSE(with_term.angle_term_in_u_beta);
+  samples.metadata["u_beta_includes_geometry"] = true;
+  const Comparison once = compare(samples, f.reference, CompareOptions{});
+  EXPECT_TRUE(once.angle_term_in_u_beta);
+  for (const auto& s : once.samples)
+    if (s.used) {
+      EXPECT_EQ(s.u_angle.maxCoeff(), 0.0);
+    }
+  EXPECT_EQ(summary_json(once)["options"]["angle_term"],
+            "not added: the samples' u_beta already includes it");
+}
+
 TEST(Comparison, DisagreementGrowsAsTheGeometryUncertaintyPredicts) {
   std::mt19937_64 rng(20260214);
   std::normal_distribution<double> n01(0.0, 1.0);

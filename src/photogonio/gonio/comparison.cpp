@@ -174,6 +174,10 @@ Comparison compare(const measure::SampleTable& samples, const ChannelReference& 
   Comparison out;
   out.channels = samples.channels;
   out.options = options;
+  // extract's u_β already holds slope × u(angle) when its manifest stated the geometry's
+  // uncertainty: adding the angle term again would count it twice.
+  out.angle_term_in_u_beta =
+      samples.metadata.is_object() && samples.metadata.value("u_beta_includes_geometry", false);
   const std::size_t nc = samples.channel_count();
   // The reference's columns in the samples' channel order.
   ChannelReference ref = reference;
@@ -228,7 +232,8 @@ Comparison compare(const measure::SampleTable& samples, const ChannelReference& 
     if (!s.covered) {
       s.flags |= measure::kFlagOutsideReference;
     } else {
-      const bool angles_uncertain = options.angle_uncertainty && (ui > 0.0 || ur > 0.0);
+      const bool angles_uncertain =
+          options.angle_uncertainty && !out.angle_term_in_u_beta && (ui > 0.0 || ur > 0.0);
       if (angles_uncertain) interp.gradient(ti, tr, di.data(), dr.data());
       for (std::size_t c = 0; c < nc; ++c) {
         const auto ci = static_cast<Index>(c);
@@ -392,6 +397,9 @@ nlohmann::json summary_json(const Comparison& c) {
             {"mirror_symmetry", c.options.interpolation.mirror_symmetry},
             {"reference_relative_uncertainty", c.options.reference_relative_uncertainty},
             {"angle_uncertainty", c.options.angle_uncertainty},
+            {"angle_term", !c.options.angle_uncertainty ? "off"
+                           : c.angle_term_in_u_beta     ? "not added: the samples' u_beta already includes it"
+                                                        : "added"},
             {"include_flagged", c.options.include_flagged},
             {"coverage_factor", c.options.coverage_factor}}},
           {"lights", lights},

@@ -11,7 +11,8 @@
 //    to XYZ (a known M̂, or XYZ channels).
 // Uncertainty: ours u_β from the SampleTable, plus (optionally) the angle part
 // u_angle² = (∂β_ref/∂θ_i · u_θi)² + (∂β_ref/∂θ_r · u_θr)² from the reference's slope and the
-// samples' angle uncertainties; the reference's own u. z = (ours − ref)/√(u_ours² + u_angle² + u_ref²).
+// samples' angle uncertainties (not added when the samples' u_β already includes it: sidecar
+// "u_beta_includes_geometry"); the reference's own u. z = (ours − ref)/√(u_ours² + u_angle² + u_ref²).
 #include <optional>
 #include <string>
 #include <vector>
@@ -94,6 +95,9 @@ struct Comparison {
   std::vector<LightSummary> lights;  // in the SampleTable's light order
   LightSummary overall;              // light_id "all"
   CompareOptions options;
+  // The SampleTable's sidecar says its u_β includes the geometric part
+  // ("u_beta_includes_geometry"), so the angle term was not added again.
+  bool angle_term_in_u_beta = false;
 };
 
 // `reference` must be in the SampleTable's channels (InputError otherwise). `reference_xyz` (XYZ/100

@@ -418,6 +418,7 @@ SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSum
       {"geometric_uncertainty",
        m.uncertainty.stated ? nlohmann::json(m.uncertainty.source) : nlohmann::json(nullptr)},
   };
+  t.metadata["u_beta_includes_geometry"] = m.uncertainty.stated;
   t.metadata["u_beta"] =
       m.uncertainty.stated ? "image noise (sample and reference strips) and geometry (slope × u(half angle))"
                            : "image noise of the sample and reference strips";
