@@ -23,6 +23,8 @@ TEST(Sampling, EstimatorMatchesQuadratureAlbedo) {
       // ABC: the MERL red-plastic fit (Löw et al. 2012) and a sharp, gold-like lobe with C ≈ 1.
       R"({"model":"abc","params":{"kd":0.268,"A":1.0815,"B":34.1176,"C":1.5298,"eta":1.6665}})",
       R"({"model":"abc","params":{"kd":0.01,"A":200.0,"B":5000.0,"C":1.0,"eta":20.0}})",
+      R"({"model":"lafortune","params":{"kd":0.2,"lobes":[{"ks":3.0,"cx":-1.0,"cy":-1.0,"cz":0.95,"n":40}]}})",
+      R"({"model":"lafortune","normalised":true,"params":{"kd":0.1,"lobes":[{"ks":0.5,"cx":-1.0,"cz":1.0,"n":15}]}})",
   };
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);

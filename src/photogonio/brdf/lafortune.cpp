@@ -8,6 +8,7 @@
 #include "photogonio/brdf/description.h"
 #include "photogonio/brdf/lobe_math.h"
 #include "photogonio/brdf/models.h"
+#include "photogonio/brdf/sampling.h"
 #include "photogonio/brdf/specs.h"
 #include "photogonio/core/error.h"
 #include "photogonio/core/units.h"
@@ -77,7 +78,40 @@ class Lafortune final : public Model {
  protected:
   nlohmann::json options_json() const override { return {{"normalised", normalised_}}; }
 
+  // The first lobe, at the channels' mean values: (C ⊙ v)·l)^n = |w|^n (ŵ·l)^n with
+  // w = (cx v_x, cy v_y, cz v_z), drawn as a cosine power about ŵ (Lafortune & Willems 1994).
+  // Its share: the lobe's albedo at normal view, ks_eff cz^n 2π/(n+1), against kd.
+  double lobe_sampling_weight() const override {
+    const Lobe0 lobe = lobe0();
+    const double albedo = lobe.weight * std::pow(std::max(lobe.cz, 0.0), lobe.n) * 2.0 * kPi / (lobe.n + 1.0);
+    return lobe_mix_weight(mean_value(0), albedo);
+  }
+  Eigen::Vector3d sample_lobe(const Eigen::Vector3d& v, double u1, double u2) const override {
+    const Lobe0 lobe = lobe0();
+    const Eigen::Vector3d w(lobe.cx * v.x(), lobe.cy * v.y(), lobe.cz * v.z());
+    if (!(w.norm() > 0.0)) return sample_cosine_hemisphere(u1, u2);
+    return sample_cosine_power_about(w.normalized(), lobe.n, u1, u2);
+  }
+  double lobe_pdf(const Eigen::Vector3d& v, const Eigen::Vector3d& l) const override {
+    const Lobe0 lobe = lobe0();
+    const Eigen::Vector3d w(lobe.cx * v.x(), lobe.cy * v.y(), lobe.cz * v.z());
+    if (!(w.norm() > 0.0)) return cosine_hemisphere_pdf(l);
+    return cosine_power_pdf(w.normalized(), lobe.n, l);
+  }
+
  private:
+  struct Lobe0 {
+    double weight, cx, cy, cz, n;
+  };
+  // Lobe 0 at the channels' mean values, its weight with the normalisation applied.
+  Lobe0 lobe0() const {
+    const std::size_t s = 1, s_cy = normalised_ ? s + 1 : s + 2, s_cz = normalised_ ? s + 2 : s + 3;
+    Lobe0 l{mean_value(s), mean_value(s + 1), mean_value(s_cy), mean_value(s_cz), mean_value(s_cz + 1)};
+    // Paper VII Eq 10: (n+2) / (2π max(|cx|, |cz|)^n).
+    if (normalised_)
+      l.weight *= (l.n + 2.0) / (2.0 * kPi * std::pow(std::max(std::abs(l.cx), std::abs(l.cz)), l.n));
+    return l;
+  }
   std::size_t lobes_;
   bool normalised_;
 };
