@@ -81,8 +81,14 @@ cv::Mat as_mat(int w, int h, int channels, const std::vector<std::uint8_t>& rgb)
 
 void label(cv::Mat& tile, const std::string& text) {
   const double scale = std::max(0.35, tile.cols / 420.0);
-  cv::putText(tile, text, {6, static_cast<int>(18 * scale + 4)}, cv::FONT_HERSHEY_SIMPLEX, scale,
-              {255, 255, 255}, std::max(1, static_cast<int>(scale * 1.5)), cv::LINE_AA);
+  const int thickness = std::max(1, static_cast<int>(scale * 1.5));
+  int baseline = 0;
+  const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, thickness, &baseline);
+  const cv::Point origin{6, static_cast<int>(18 * scale + 4)};
+  // A dark box under the text, so that it reads on a bright render or ΔE map.
+  cv::rectangle(tile, {origin.x - 3, origin.y - size.height - 3},
+                {origin.x + size.width + 3, origin.y + baseline + 1}, {0, 0, 0}, cv::FILLED);
+  cv::putText(tile, text, origin, cv::FONT_HERSHEY_SIMPLEX, scale, {255, 255, 255}, thickness, cv::LINE_AA);
 }
 
 }  // namespace
