@@ -77,20 +77,10 @@ nlohmann::json render_comparison(const std::string& material, const simulate::Ca
   const auto colour =
       render::make_colour_transform(matrix ? render::ColourMode::srgb : render::ColourMode::camera,
                                     entries[0].material->channels(), matrix);
-  // The comparison's noise floor: the truth against itself rendered with another seed.
-  ro.seed = a.common.seed + 1;
-  if (!a.common.quiet) ro.progress = render::stderr_progress_bar("render " + material + " (noise floor)");
-  const render::DeltaEImage floor = render::delta_e_image(
-      result.renders[0], render::render(make(entries[0].material), ro), colour, probe.white_radiance());
   std::filesystem::create_directories(dir / "renders");
-  const nlohmann::json meta{{"noise_floor_delta_e00_mean", floor.mean},
-                            {"noise_floor", "mean ΔE00 of the truth against itself rendered with seed + 1"},
-                            {"scene", "object"},
-                            {"lighting", "studio"},
-                            {"width", a.render_px},
-                            {"spp", a.render_spp},
-                            {"seed", a.common.seed},
-                            {"truth", "simulator material " + material},
+  const nlohmann::json meta{{"scene", "object"},       {"lighting", "studio"},
+                            {"width", a.render_px},    {"spp", a.render_spp},
+                            {"seed", a.common.seed},   {"truth", "simulator material " + material},
                             {"provenance", provenance}};
   return render::write_comparison(dir / "renders", result, colour, display, probe.white_radiance(), 10.0,
                                   meta);
@@ -173,10 +163,6 @@ PHOTOGONIO_COMMAND(
           for (const auto& pl : out.plots) index += "- plot: " + name + "/" + pl.string() + "\n";
           if (!comparison.is_null()) {
             index += "- renders: " + name + "/renders/side_by_side.png (truth, then each fit; ΔE00 below)\n";
-            index += "  - noise floor (the truth against itself, another seed): mean ΔE00 " +
-                     format_number(
-                         std::round(100.0 * comparison["noise_floor_delta_e00_mean"].get<double>()) / 100.0) +
-                     "\n";
             for (const auto& f : comparison["fits"])
               index += "  - " + f["label"].get<std::string>() + ": mean ΔE00 against the truth " +
                        format_number(std::round(100.0 * f["delta_e00_mean"].get<double>()) / 100.0) + "\n";
