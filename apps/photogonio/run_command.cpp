@@ -1,5 +1,6 @@
 // `photogonio run MANIFEST.toml --out DIR`: extract → SampleTable → fit each model → samples,
 // fits, summary and plots in DIR (docs/fit.md).
+#include <filesystem>
 #include <iostream>
 
 #include "command.h"
@@ -55,6 +56,8 @@ PHOTOGONIO_COMMAND(
         report::ReportOptions ro;
         ro.seed = a->common.seed;
         ro.command = {cli::invocation()};
+        // Named after the output directory, not its staging name.
+        ro.title = "photogonio report — " + std::filesystem::path(a->common.out).filename().string();
         report::write_report(staged.path(), staged.path() / "report.html", ro);
         staged.commit();
         for (const auto& w : out.warnings) std::cerr << "warning: " << w << "\n";

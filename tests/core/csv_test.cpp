@@ -11,7 +11,8 @@ namespace photogonio {
 namespace {
 
 TEST(Csv, ParsesCommentsHeaderAndNumbers) {
-  const auto t = parse_csv("# quantity: brdf\nwavelength_nm,a\n# mid comment\n400,0.5\n410,+1e-3\n", "mem.csv");
+  const auto t =
+      parse_csv("# quantity: brdf\nwavelength_nm,a\n# mid comment\n400,0.5\n410,+1e-3\n", "mem.csv");
   ASSERT_EQ(t.row_count(), 2u);
   EXPECT_EQ(t.header[1], "a");
   EXPECT_DOUBLE_EQ(t.number(1, "a"), 1e-3);
@@ -66,6 +67,28 @@ TEST(Output, StagedDirectoryLeavesNothingWhenNotCommitted) {
     staged.commit();
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "result" / "whole.txt"));
+}
+
+TEST(Output, CommittedTextOutputsNameTheTargetNotTheStagingDirectory) {
+  const auto dir = test::temp_dir("staged_relocate");
+  const std::filesystem::path target = dir / "run";
+  std::string staged_path;
+  {
+    StagedDirectory staged(target);
+    staged_path = staged.path().string();
+    std::filesystem::create_directories(staged.path() / "plots");
+    std::ofstream(staged.path() / "fit.json")
+        << "{\"input\": \"" << (staged.path() / "samples.csv").string() << "\"}";
+    std::ofstream(staged.path() / "plots" / "a.gp")
+        << "plot '" << (staged.path() / "plots" / "a.dat").string() << "'";
+    std::ofstream(staged.path() / "image.png") << staged_path;  // not a text output: left alone
+    staged.commit();
+  }
+  EXPECT_EQ(test::read_text(target / "fit.json"),
+            "{\"input\": \"" + (target / "samples.csv").string() + "\"}");
+  EXPECT_EQ(test::read_text(target / "plots" / "a.gp"),
+            "plot '" + (target / "plots" / "a.dat").string() + "'");
+  EXPECT_EQ(test::read_text(target / "image.png"), staged_path);
 }
 
 }  // namespace

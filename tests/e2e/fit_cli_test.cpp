@@ -186,6 +186,14 @@ TEST_F(FitCli, RunWritesSamplesFitsSummaryPlotsAndReport) {
   for (const auto& e : fs::directory_iterator(out / "plots")) pngs += e.path().extension() == ".png";
   EXPECT_GE(pngs, 6);  // a plot per model and channel
   expect_ward_truth(read_json(out / "FIT_ward.json").at("model"), 0.01);
+  // What the outputs record (inputs, plot scripts, the report's title) names the output
+  // directory, not the staging directory it was built in.
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    const auto ext = e.path().extension();
+    if (ext == ".json" || ext == ".gp" || ext == ".html" || ext == ".md" || ext == ".csv") {
+      EXPECT_EQ(read_text(e.path()).find(".tmp-"), std::string::npos) << e.path();
+    }
+  }
   // The summary's cost is the FIT file's.
   const CsvTable s = read_csv(out / "summary.csv");
   bool found = false;

@@ -1,7 +1,9 @@
 #include "photogonio/core/output.h"
 
+#include <algorithm>
 #include <atomic>
 #include <fstream>
+#include <iterator>
 #include <random>
 
 #include <unistd.h>
@@ -70,7 +72,8 @@ void write_text_atomic(const fs::path& out, const std::string& text) {
   staged.commit();
 }
 
-StagedDirectory::StagedDirectory(fs::path target) : target_(std::move(target)), temp_(temp_name_for(target_)) {
+StagedDirectory::StagedDirectory(fs::path target)
+    : target_(std::move(target)), temp_(temp_name_for(target_)) {
   fs::create_directories(temp_);
 }
 
@@ -81,8 +84,34 @@ StagedDirectory::~StagedDirectory() {
   }
 }
 
+namespace {
+
+// Replaces every `from` by `to` in the staged text files under `dir`.
+void relocate_text_files(const fs::path& dir, const std::string& from, const std::string& to) {
+  static const char* kText[] = {".json", ".md", ".html", ".csv", ".toml", ".gp", ".txt"};
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const std::string ext = e.path().extension().string();
+    if (std::find(std::begin(kText), std::end(kText), ext) == std::end(kText)) continue;
+    std::string text;
+    {
+      std::ifstream in(e.path(), std::ios::binary);
+      text.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    if (text.find(from) == std::string::npos) continue;
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+      text.replace(at, from.size(), to);
+    std::ofstream out(e.path(), std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out) throw InputError(e.path().string() + ": cannot rewrite the staged file");
+  }
+}
+
+}  // namespace
+
 void StagedDirectory::commit() {
   std::error_code ec;
+  relocate_text_files(temp_, temp_.string(), target_.string());
   if (fs::exists(target_, ec)) {
     if (!fs::is_directory(target_, ec))
       throw InputError(target_.string(), 0, "--out", "exists and is not a directory");

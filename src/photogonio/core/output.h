@@ -40,6 +40,9 @@ class StagedFile {
 
 // A directory built under a temporary name and renamed onto `target` on commit(); an existing
 // target (allowed by the policy) is replaced only at commit. Removed if never committed.
+// On commit, text outputs inside (.json .md .html .csv .toml .gp .txt) that name the staging
+// directory (recorded inputs, plot scripts) are rewritten to name the target, so that what
+// they record is where the files end up.
 class StagedDirectory {
  public:
   explicit StagedDirectory(std::filesystem::path target);

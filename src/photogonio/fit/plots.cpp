@@ -68,7 +68,7 @@ std::vector<fs::path> plot_fit(const measure::SampleTable& table, const brdf::Mo
     {
       std::ofstream g(gp);
       g << "set terminal pngcairo size 900,600 enhanced font 'sans,11'\n"
-        << "set output " << shell_quote(png.string()) << "\n"  // gnuplot accepts single quotes
+        << "set output " << shell_quote(png.filename().string()) << "\n"  // run in plots/
         << "set title \"" << model.name() << ": measured (points) and fitted (lines) f_r, channel " << ch
         << "\"\n"
         << "set xlabel \"{/Symbol q}_r (signed, in-plane) [deg]\"\n"
@@ -78,14 +78,16 @@ std::vector<fs::path> plot_fit(const measure::SampleTable& table, const brdf::Mo
       for (std::size_t i = 0; i < lights.size(); ++i) {
         const int col_m = 2 + 2 * static_cast<int>(c), col_e = col_m + 1;
         if (i) g << ", \\\n     ";
-        g << "'" << data.string() << "' index " << i << " using 1:" << col_m << " with points pt 7 ps 0.5 lc "
-          << i + 1 << " title \"" << lights[i] << " measured\", '" << data.string() << "' index " << i
-          << " using 1:" << col_e << " with lines lw 2 lc " << i + 1 << " title \"" << lights[i]
-          << " fitted\"";
+        g << "'" << data.filename().string() << "' index " << i << " using 1:" << col_m
+          << " with points pt 7 ps 0.5 lc " << i + 1 << " title \"" << lights[i] << " measured\", '"
+          << data.filename().string() << "' index " << i << " using 1:" << col_e << " with lines lw 2 lc "
+          << i + 1 << " title \"" << lights[i] << " fitted\"";
       }
       g << "\n";
     }
-    const std::string cmd = "gnuplot " + shell_quote(gp.string()) + " 2>&1";
+    // Paths in the script are relative to plots/, so that it runs again wherever the directory is.
+    const std::string cmd = "cd " + shell_quote(gp.parent_path().string()) + " && gnuplot " +
+                            shell_quote(gp.filename().string()) + " 2>&1";
     if (std::system(cmd.c_str()) != 0 || !fs::exists(png)) {
       warnings.push_back("gnuplot failed on " + gp.string());
       continue;

@@ -1,4 +1,5 @@
 #include "photogonio/fit/study.h"
+#include "photogonio/core/terminal.h"
 
 #include <algorithm>
 #include <atomic>
@@ -105,11 +106,15 @@ std::vector<std::string> result_row(const Job& j, const FitResult& r) {
 }
 
 void progress_bar(std::size_t done, std::size_t total, double elapsed_s) {
+  static const bool terminal = stderr_is_terminal();
+  // Into a log: a line at every tenth of the study instead of redrawing in place.
+  if (!terminal && done != total && (total < 10 || done % (total / 10) != 0)) return;
   const int width = 30;
   const int filled = total ? static_cast<int>(width * done / total) : width;
   const double eta = done ? elapsed_s * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
-  std::fprintf(stderr, "\rstudy [%s%s] %zu/%zu fits, %.0f s, ETA %.0f s ", std::string(filled, '#').c_str(),
-               std::string(width - filled, '.').c_str(), done, total, elapsed_s, eta);
+  std::fprintf(stderr, "%sstudy [%s%s] %zu/%zu fits, %.0f s, ETA %.0f s %s", terminal ? "\r" : "",
+               std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), done, total,
+               elapsed_s, eta, terminal ? "" : "\n");
   std::fflush(stderr);
 }
 

@@ -1,4 +1,5 @@
 #include "photogonio/render/integrator.h"
+#include "photogonio/core/terminal.h"
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -215,10 +216,12 @@ RenderImage render(const Scene& scene, const RenderOptions& options) {
 
 std::function<void(int, int)> stderr_progress_bar(const std::string& label) {
   const auto start = std::chrono::steady_clock::now();
-  return [label, start](int done, int total) {
+  const bool terminal = stderr_is_terminal();
+  return [label, start, terminal](int done, int total) {
+    if (!terminal && done < total) return;  // a log gets the finished line only
     const int width = 30, filled = total > 0 ? width * done / total : width;
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cerr << "\r" << label << " [" << std::string(static_cast<std::size_t>(filled), '#')
+    std::cerr << (terminal ? "\r" : "") << label << " [" << std::string(static_cast<std::size_t>(filled), '#')
               << std::string(static_cast<std::size_t>(width - filled), ' ') << "] "
               << (100 * done / std::max(1, total)) << "% " << done << "/" << total << " spp " << std::fixed;
     std::cerr.precision(1);
