@@ -38,12 +38,17 @@ const nlohmann::json kCookTorrance = {
 
 geometry::Setup six_lights() { return geometry::default_setup({0.0, -10.0, -20.0, -30.0, -40.0, -50.0}); }
 
-void BM_AbcAuto_6Lights500Columns(benchmark::State& state) {
-  const auto truth = brdf::make_model(kRedPlastic);
+// 6 lights × 500 columns of the red-plastic abc with 1 % noise (3000 samples).
+measure::SampleTable red_plastic_6x500(const brdf::Model& truth) {
   fit::SyntheticOptions so;
   so.columns = 500;
   so.noise_relative = 0.01;
-  const auto table = fit::synthetic_samples(*truth, six_lights(), so);
+  return fit::synthetic_samples(truth, six_lights(), so);
+}
+
+void BM_AbcAuto_6Lights500Columns(benchmark::State& state) {
+  const auto truth = brdf::make_model(kRedPlastic);
+  const auto table = red_plastic_6x500(*truth);
   fit::FitOptions o;
   o.model = "abc";
   fit::FitResult r;
@@ -59,10 +64,7 @@ BENCHMARK(BM_AbcAuto_6Lights500Columns)->Unit(benchmark::kSecond)->Iterations(1)
 // 3000 samples. The fit's time over (its evaluations × this) is the optimisers' own overhead.
 void BM_AbcM2CostEvaluation_6Lights500Columns(benchmark::State& state) {
   const auto truth = brdf::make_model(kRedPlastic);
-  fit::SyntheticOptions so;
-  so.columns = 500;
-  so.noise_relative = 0.01;
-  const auto table = fit::synthetic_samples(*truth, six_lights(), so);
+  const auto table = red_plastic_6x500(*truth);
   std::vector<std::size_t> rows(table.size());
   for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = i;
   const fit::SampleSet samples = fit::make_sample_set(table, rows);

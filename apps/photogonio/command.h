@@ -44,6 +44,6 @@ void set_invocation(std::string s);
 #define PHOTOGONIO_CONCAT_INNER(a, b) a##b
 #define PHOTOGONIO_CONCAT(a, b) PHOTOGONIO_CONCAT_INNER(a, b)
 // PHOTOGONIO_COMMAND("colour delta-e", "CIE76 / CIEDE2000 colour differences", [](CLI::App& cmd) {...});
-#define PHOTOGONIO_COMMAND(path, description, setup)                                           \
-  static const bool PHOTOGONIO_CONCAT(photogonio_command_registered_, __LINE__) =            \
+#define PHOTOGONIO_COMMAND(path, description, setup)                              \
+  static const bool PHOTOGONIO_CONCAT(photogonio_command_registered_, __LINE__) = \
       ::photogonio::cli::register_command(path, description, setup)

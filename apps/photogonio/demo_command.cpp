@@ -27,7 +27,8 @@ using namespace photogonio;
 
 struct DemoArgs {
   cli::CommonOptions common;
-  std::string materials = "gold,blue-green,red", models = "abc,cook-torrance,ward,lafortune", cost = "m2";
+  std::string materials = "gold,blue-green,red";
+  cli::MainJobArgs job;
   int rows = 64, stride = 8;
   int render_px = 160, render_spp = 32;
   cli::OptimizerArgs opt;
@@ -91,8 +92,7 @@ PHOTOGONIO_COMMAND(
       auto a = std::make_shared<DemoArgs>();
       cmd.add_option("--materials", a->materials, "comma-separated built-in materials")
           ->capture_default_str();
-      cmd.add_option("--models", a->models, "comma-separated model names")->capture_default_str();
-      cmd.add_option("--cost", a->cost, "cost function")->capture_default_str();
+      a->job.add(cmd);
       cmd.add_option("--rows", a->rows, "sensor rows simulated about the optical centre")
           ->capture_default_str();
       cmd.add_option("--stride", a->stride, "column stride of the extraction")->capture_default_str();
@@ -138,8 +138,8 @@ PHOTOGONIO_COMMAND(
           if (!a->common.quiet) std::cerr << "demo: simulating " << name << "\n";
           const auto capture = simulate::simulate_capture(spec, dir / "capture");
           fit::PipelineOptions o;
-          o.models = cli::split_list(a->models);
-          o.cost = fit::parse_cost(a->cost);
+          o.models = a->job.model_list();
+          o.cost = fit::parse_cost(a->job.cost);
           o.optimizer = a->opt.options(a->common.seed);
           o.quiet = a->common.quiet;
           p.options["models"] = o.models;

@@ -57,4 +57,19 @@ struct OptimizerArgs {
   }
 };
 
+// The main job's models and cost (`run`, `demo`).
+struct MainJobArgs {
+  std::string models = "abc,cook-torrance,ward,lafortune", cost = "m2";
+
+  void add(CLI::App& cmd) {
+    cmd.add_option("--models", models, "comma-separated model names")->capture_default_str();
+    cmd.add_option("--cost", cost, "cost function")->capture_default_str();
+  }
+  std::vector<std::string> model_list() const {
+    auto m = split_list(models);
+    if (m.empty()) throw InputError("--models: give at least one model");
+    return m;
+  }
+};
+
 }  // namespace photogonio::cli

@@ -16,7 +16,8 @@ using namespace photogonio;
 
 struct RunArgs {
   cli::CommonOptions common;
-  std::string manifest, models = "abc,cook-torrance,ward,lafortune", cost = "m2", train_lights;
+  std::string manifest, train_lights;
+  cli::MainJobArgs job;
   int stride = 0;
   cli::OptimizerArgs opt;
 };
@@ -26,8 +27,7 @@ PHOTOGONIO_COMMAND(
       auto a = std::make_shared<RunArgs>();
       cmd.add_option("manifest", a->manifest, "capture manifest (photogonio simulate writes one)")
           ->required();
-      cmd.add_option("--models", a->models, "comma-separated model names")->capture_default_str();
-      cmd.add_option("--cost", a->cost, "cost function")->capture_default_str();
+      a->job.add(cmd);
       cmd.add_option("--train-lights", a->train_lights, "fit on these light ids, test on the others");
       cmd.add_option("--stride", a->stride, "column stride (0: the manifest's)");
       a->opt.add(cmd);
@@ -38,9 +38,8 @@ PHOTOGONIO_COMMAND(
       cmd.callback([a] {
         check_output_path(a->common.out, {a->common.force, {a->manifest}});
         fit::PipelineOptions o;
-        o.models = cli::split_list(a->models);
-        if (o.models.empty()) throw InputError("--models: give at least one model");
-        o.cost = fit::parse_cost(a->cost);
+        o.models = a->job.model_list();
+        o.cost = fit::parse_cost(a->job.cost);
         o.optimizer = a->opt.options(a->common.seed);
         o.train_lights = cli::split_list(a->train_lights);
         o.column_stride = a->stride;
@@ -48,7 +47,7 @@ PHOTOGONIO_COMMAND(
         Provenance p;
         p.command = cli::invocation();
         p.inputs = {a->manifest};
-        p.options = {{"models", o.models}, {"cost", a->cost}, {"optimizer", a->opt.optimizer}};
+        p.options = {{"models", o.models}, {"cost", a->job.cost}, {"optimizer", a->opt.optimizer}};
         p.seed = a->common.seed;
         o.provenance = provenance_json(p);
         StagedDirectory staged(a->common.out);

@@ -247,11 +247,11 @@ StudyResult run_study(const measure::SampleTable& table, const StudyOptions& o, 
     for (const auto& l : kept_lines) text += l + "\n";
     write_text_atomic(res.results_csv, text);
   }
-  std::vector<const Job*> todo;
+  std::vector<const Job*> pending;
   for (const auto& j : jobs)
-    if (!done.count(j.key)) todo.push_back(&j);
-  res.done_before = jobs.size() - todo.size();
-  res.run_now = todo.size();
+    if (!done.count(j.key)) pending.push_back(&j);
+  res.done_before = jobs.size() - pending.size();
+  res.run_now = pending.size();
 
   std::ofstream out(res.results_csv, std::ios::app);
   std::mutex mu;
@@ -262,8 +262,8 @@ StudyResult run_study(const measure::SampleTable& table, const StudyOptions& o, 
     limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                   static_cast<std::size_t>(o.threads));
   std::string first_error;
-  tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t i) {
-    const Job& j = *todo[i];
+  tbb::parallel_for(std::size_t{0}, pending.size(), [&](std::size_t i) {
+    const Job& j = *pending[i];
     FitOptions fo = o.base;
     fo.model = j.model;
     if (fo.constraints.fixed.empty() && fo.constraints.tied.empty())
