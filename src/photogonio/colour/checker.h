@@ -12,6 +12,7 @@
 #include "photogonio/colour/colorchecker.h"
 #include "photogonio/colour/colorimetry.h"
 #include "photogonio/colour/colour_matrix.h"
+#include "photogonio/core/enum_names.h"
 
 namespace photogonio::colour {
 
@@ -49,6 +50,11 @@ struct CheckerEvaluation {
 //   perfect_white: camera_white (the camera values of the perfect diffuser) must map to Y = 100;
 //   white_patch:   the patch named `white_patch_name` gets the estimated Y of its reference.
 enum class CameraScaling { none, perfect_white, white_patch };
+inline constexpr EnumEntry<CameraScaling> kCameraScalingNames[] = {
+    {CameraScaling::none, "none"},
+    {CameraScaling::white_patch, "white-patch"},
+    {CameraScaling::perfect_white, "perfect-white"}};
+constexpr EnumTable<CameraScaling> enum_table(CameraScaling) { return {"scaling", kCameraScalingNames}; }
 struct CheckerOptions {
   CameraScaling scaling = CameraScaling::none;
   std::vector<double> camera_white;

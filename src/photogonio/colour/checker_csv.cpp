@@ -59,10 +59,9 @@ CameraScaling parse_camera_scaling(const std::string& s, const CheckerInput& in,
       return CameraScaling::white_patch;
     return CameraScaling::none;
   }
-  if (s == "none") return CameraScaling::none;
-  if (s == "white-patch") return CameraScaling::white_patch;
-  if (s == "perfect-white") return CameraScaling::perfect_white;
-  throw InputError("option --scale: '" + s + "' is not a scaling (auto, none, white-patch, perfect-white)");
+  if (const auto scaling = find_enum<CameraScaling>(s)) return *scaling;
+  throw InputError("option --scale: '" + s + "' is not a scaling (auto, " + enum_names_list<CameraScaling>() +
+                   ")");
 }
 
 }  // namespace photogonio::colour
