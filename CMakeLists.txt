@@ -14,6 +14,14 @@ endif()
 option(PHOTOGONIO_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(PHOTOGONIO_BUILD_TESTS "Build the tests" ON)
 option(PHOTOGONIO_BUILD_BENCH "Build the benchmarks (make bench turns them on)" OFF)
+# A unity build compiles each target's sources in batches of eight, so the headers every file
+# includes are parsed, instantiated and optimised once per batch rather than once per file.
+# Off for quick incremental work on one file (-DPHOTOGONIO_UNITY=OFF).
+option(PHOTOGONIO_UNITY "Compile each target's sources in batches (unity build)" ON)
+if(PHOTOGONIO_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)

@@ -31,7 +31,7 @@ struct SensitivityArgs {
 
 const photogonio::cli::CommandSpec calibrate_sensitivity_command{
     "calibrate sensitivity",
-    "camera spectral sensitivities from monochromator bands (Paper II Eq 4, or regularised NNLS)",
+    "camera spectral sensitivities from monochromator bands ([PaperII, Eq 4], or regularised NNLS)",
     [](photogonio::cli::Command& cmd) {
       auto a = std::make_shared<SensitivityArgs>();
       cmd.add_option("--responses", a->responses, "CSV: band,<channel>,... dark-corrected response per band")
@@ -39,8 +39,7 @@ const photogonio::cli::CommandSpec calibrate_sensitivity_command{
       cmd.add_option("--bands", a->bands,
                      "CSV: band,wavelength_nm,radiance (each band's measured spectral radiance)")
           .required();
-      cmd.add_option("--method", a->method,
-                     "nnls (bandwidth-aware, default) | peak (the thesis's Paper II Eq 4)")
+      cmd.add_option("--method", a->method, "nnls (bandwidth-aware, default) | peak ([PaperII, Eq 4])")
           .capture_default_str();
       cmd.add_option("--step", a->step_nm, "nnls: wavelength step of the estimate, nm").capture_default_str();
       cmd.add_option("--smoothing", a->smoothing,
@@ -72,7 +71,7 @@ const photogonio::cli::CommandSpec calibrate_sensitivity_command{
         nlohmann::json method{{"name", a->method}};
         if (a->method == "peak") {
           camera = colour::sensitivity_peak_estimate(data);
-          method["formula"] = "Q_k(peak) = C_k / sum L dlambda (Paper II Eq 4)";
+          method["formula"] = "Q_k(peak) = C_k / sum L dlambda [PaperII, Eq 4]";
         } else {
           colour::NnlsSensitivityOptions o;
           o.grid_step_nm = a->step_nm;
@@ -123,7 +122,7 @@ struct MatrixArgs {
 };
 
 const photogonio::cli::CommandSpec calibrate_matrix_command{
-    "calibrate matrix", "the camera → CIE XYZ matrix M̂ by least squares (Paper II Eq 5)",
+    "calibrate matrix", "the camera → CIE XYZ matrix M̂ by least squares [PaperII, Eq 5]",
     [](photogonio::cli::Command& cmd) {
       auto a = std::make_shared<MatrixArgs>();
       cmd.add_option("--sensitivities", a->sensitivities,

@@ -1,4 +1,4 @@
-// `photogonio calibrate ruler` (the angular ruler, [PaperIV, Fig 3, Table 1]) and
+// `photogonio calibrate ruler` (the angular ruler, [PaperIV, Fig 3 and Table 1]) and
 // `photogonio calibrate projector` (a focusing projector's virtual origin, [PaperIII, Fig 2]);
 // docs/geometry.md.
 #include <iomanip>
@@ -28,7 +28,7 @@ struct RulerArgs {
 };
 
 const photogonio::cli::CommandSpec calibrate_ruler_command{
-    "calibrate ruler", "angular-ruler calibration of theta_S (Paper IV Fig 3, Table 1)",
+    "calibrate ruler", "angular-ruler calibration of theta_S [PaperIV, Fig 3 and Table 1]",
     [](photogonio::cli::Command& cmd) {
       auto a = std::make_shared<RulerArgs>();
       cmd.add_option("IMAGE", a->image,
@@ -94,7 +94,7 @@ std::pair<double, double> parse_pair(const std::string& text, const std::string&
 
 const photogonio::cli::CommandSpec calibrate_projector_command{
     "calibrate projector",
-    "virtual origin of a focusing projector from the lit patch's width at two distances (Paper III Fig 2)",
+    "virtual origin of a focusing projector from the lit patch's width at two distances [PaperIII, Fig 2]",
     [](photogonio::cli::Command& cmd) {
       auto a = std::make_shared<ProjectorArgs>();
       cmd.add_option("--near", a->near,

@@ -24,7 +24,7 @@ namespace {
 using namespace photogonio;
 namespace fs = std::filesystem;
 
-struct Args {
+struct ExportArgs {
   cli::CommonOptions common;
   std::string model;
   std::string scene = "sphere";
@@ -38,7 +38,7 @@ struct Args {
   bool background = true;
 };
 
-void run(const Args& a) {
+void run_export(const ExportArgs& a) {
   const fs::path out = a.common.out;
   if (out.extension() != ".xml")
     throw InputError(out.string(), 0, "--out", "the Mitsuba scene's --out must end in .xml");
@@ -150,7 +150,7 @@ void run(const Args& a) {
 const photogonio::cli::CommandSpec export_mitsuba_command{
     "export mitsuba", "write a Mitsuba 3 scene (XML) of a model's material, with the stand-in's error",
     [](photogonio::cli::Command& cmd) {
-      auto a = std::make_shared<Args>();
+      auto a = std::make_shared<ExportArgs>();
       cmd.add_option("model", a->model, "MODEL.json or a FIT JSON (its model)").required();
       cli::add_out_option(cmd, a->common, "scene.xml (a PLY mesh and an EXR map may be written beside it)");
       cmd.add_option("--scene", a->scene, "sphere | object (= test-object)").capture_default_str();
@@ -170,7 +170,7 @@ const photogonio::cli::CommandSpec export_mitsuba_command{
       cli::add_quiet_option(cmd, a->common);
       cli::add_json_option(cmd, a->common);
       cli::add_seed_option(cmd, a->common);
-      cmd.callback([a] { run(*a); });
+      cmd.callback([a] { run_export(*a); });
     }};
 
 }  // namespace

@@ -44,7 +44,7 @@ const photogonio::cli::CommandSpec geometry_command{
       cmd.add_option("--rows", a->rows, "rows R0:R1 (R0 included, R1 not)").excludes(row);
       cmd.add_option("--stride", a->stride, "every N-th column (and row of --rows)").capture_default_str();
       cmd.add_flag("--closed-form", a->closed_form,
-                   "use the thesis's in-plane closed forms (Paper IV Eq 1-2, Paper III Eq 7, 9)");
+                   "use the in-plane closed forms [PaperIV, Eq 1-2], [PaperIII, Eq 7 and 9]");
       cmd.add_option("--min-cos", a->min_cos, "usable: minimum cos θ_i (every light) and cos θ_r")
           .capture_default_str();
       cmd.add_option("--max-variation", a->max_variation,

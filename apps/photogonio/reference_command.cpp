@@ -79,7 +79,7 @@ const photogonio::cli::CommandSpec reference_to_samples_command{
       });
     }};
 
-struct SimulateArgs {
+struct ReferenceSimulateArgs {
   cli::CommonOptions common;
   std::string material, instrument = "gcms-3b", convention = "specular-positive";
   double omega_sr = 1e-3, fine_halfwidth = 10.0;
@@ -88,7 +88,7 @@ struct SimulateArgs {
 const photogonio::cli::CommandSpec reference_simulate_command{
     "reference simulate", "what a virtual GCMS-3B or LAMBDA 1050 measures of a material",
     [](photogonio::cli::Command& cmd) {
-      auto a = std::make_shared<SimulateArgs>();
+      auto a = std::make_shared<ReferenceSimulateArgs>();
       cmd.add_option("--material", a->material, "built-in name, MODEL.json or MERL .binary").required();
       cmd.add_option("--instrument", a->instrument, "gcms-3b | lambda-1050").capture_default_str();
       cmd.add_option("--angle-convention", a->convention, "of the written file: ours | specular-positive")

@@ -32,7 +32,7 @@ namespace fs = std::filesystem;
 
 using jobs::SimulatorReflectance;
 
-struct Args {
+struct RenderArgs {
   cli::CommonOptions common;
   std::string material;
   std::vector<std::string> compare;
@@ -61,7 +61,7 @@ std::string label_of(const std::string& spec, const render::Reflectance& r) {
   return colon == std::string::npos ? d : d.substr(0, colon);
 }
 
-void run(const Args& a) {
+void run_render(const RenderArgs& a) {
   const fs::path out = a.common.out;
   std::vector<fs::path> inputs;
   for (const auto& s : std::vector<std::string>{a.material, a.setup, a.matrix, a.light})
@@ -185,7 +185,7 @@ void run(const Args& a) {
 const photogonio::cli::CommandSpec render_command{
     "render", "render a material (MODEL.json, FIT JSON, MERL .binary or built-in) as a picture",
     [](photogonio::cli::Command& cmd) {
-      auto a = std::make_shared<Args>();
+      auto a = std::make_shared<RenderArgs>();
       cmd.add_option("material", a->material,
                      "MODEL.json, a FIT JSON, a MERL .binary, or a built-in simulator material")
           .required();
@@ -224,7 +224,7 @@ const photogonio::cli::CommandSpec render_command{
       cli::add_quiet_option(cmd, a->common);
       cli::add_json_option(cmd, a->common);
       cli::add_seed_option(cmd, a->common);
-      cmd.callback([a] { run(*a); });
+      cmd.callback([a] { run_render(*a); });
     }};
 
 }  // namespace

@@ -11,7 +11,7 @@ namespace {
 
 using namespace photogonio;
 
-struct Args {
+struct ReportArgs {
   cli::CommonOptions common;
   std::string dir;
   bool no_render = false;
@@ -23,7 +23,7 @@ struct Args {
 const photogonio::cli::CommandSpec report_command{
     "report", "write the self-contained HTML report of a `photogonio run` directory",
     [](photogonio::cli::Command& cmd) {
-      auto a = std::make_shared<Args>();
+      auto a = std::make_shared<ReportArgs>();
       cmd.add_option("dir", a->dir,
                      "the run directory (samples.csv, FIT JSONs, summary, study CSV, renders/)")
           .required();

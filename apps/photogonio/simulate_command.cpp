@@ -100,7 +100,7 @@ const photogonio::cli::CommandSpec simulate_command{
                      "MODEL.json or a MERL .binary")
           .required();
       cli::add_out_option(cmd, a->common, "the capture directory to write");
-      cmd.add_option("--setup", a->setup, "setup TOML (default: the built-in thesis-like setup)");
+      cmd.add_option("--setup", a->setup, "setup TOML (default: the built-in setup, like [Sole2019]'s)");
       cmd.add_option("--camera", a->camera, "generic | rgb | SSF.csv").capture_default_str();
       cmd.add_option(
           "--lights", a->lights,

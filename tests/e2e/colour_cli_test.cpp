@@ -16,15 +16,6 @@ namespace {
 
 using photogonio::test::q;
 
-void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 }  // namespace
 
 TEST(ColourCli, DeltaEOnSharmaPairsCarriesColumnsThrough) {
@@ -38,22 +29,22 @@ TEST(ColourCli, DeltaEOnSharmaPairsCarriesColumnsThrough) {
   EXPECT_TRUE(t.has_column("dE00"));  // carried through
   for (std::size_t i = 0; i < t.row_count(); ++i) EXPECT_NEAR(t.number(i, "dE"), t.number(i, "dE00"), 1e-4);
   // Existing output without --force is refused and left untouched.
-  const std::string before = slurp(out);
+  const std::string before = photogonio::test::read_text(out);
   const auto again = run_cli("colour delta-e " + q(photogonio::test::reference_data("ciede2000_sharma.csv")) +
                              " --formula cie76 --out " + q(out));
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_NE(again.err.find("--force"), std::string::npos);
-  EXPECT_EQ(slurp(out), before);
+  EXPECT_EQ(photogonio::test::read_text(out), before);
   fs::remove_all(dir);
 }
 
 TEST(ColourCli, DeltaEBadInput) {
   const fs::path dir = photogonio::test::temp_dir("colour-de-bad");
-  write(dir / "missing.csv", "L1,a1,b1,L2,a2\n50,0,0,50,0\n");
+  photogonio::test::write_text(dir / "missing.csv", "L1,a1,b1,L2,a2\n50,0,0,50,0\n");
   auto r = run_cli("colour delta-e " + q(dir / "missing.csv") + " --out " + q(dir / "o.csv"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("b2"), std::string::npos) << r.err;
-  write(dir / "nan.csv", "L1,a1,b1,L2,a2,b2\n50,0,0,50,0,0\n50,nan,0,50,0,0\n");
+  photogonio::test::write_text(dir / "nan.csv", "L1,a1,b1,L2,a2,b2\n50,0,0,50,0,0\n50,nan,0,50,0,0\n");
   r = run_cli("colour delta-e " + q(dir / "nan.csv") + " --out " + q(dir / "o.csv"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("nan.csv:3"), std::string::npos) << r.err;
@@ -65,7 +56,7 @@ TEST(ColourCli, DeltaEBadInput) {
 
 TEST(ColourCli, XyzOfPerfectDiffuserAndGrey) {
   const fs::path dir = photogonio::test::temp_dir("colour-xyz");
-  write(dir / "s.csv", "# two samples\nwavelength_nm,white,grey\n360,1,0.18\n830,1,0.18\n");
+  photogonio::test::write_text(dir / "s.csv", "# two samples\nwavelength_nm,white,grey\n360,1,0.18\n830,1,0.18\n");
   const auto r = run_cli("colour xyz " + q(dir / "s.csv") + " --illuminant D65 --observer 1931-2 --out " +
                          q(dir / "xyz.csv"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -85,11 +76,11 @@ TEST(ColourCli, XyzOfPerfectDiffuserAndGrey) {
 
 TEST(ColourCli, XyzBadInput) {
   const fs::path dir = photogonio::test::temp_dir("colour-xyz-bad");
-  write(dir / "pct.csv", "wavelength_nm,s\n400,50\n700,60\n");
+  photogonio::test::write_text(dir / "pct.csv", "wavelength_nm,s\n400,50\n700,60\n");
   auto r = run_cli("colour xyz " + q(dir / "pct.csv") + " --out " + q(dir / "o.csv"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("percent"), std::string::npos) << r.err;
-  write(dir / "order.csv", "wavelength_nm,s\n500,0.5\n400,0.5\n");
+  photogonio::test::write_text(dir / "order.csv", "wavelength_nm,s\n500,0.5\n400,0.5\n");
   r = run_cli("colour xyz " + q(dir / "order.csv") + " --out " + q(dir / "o.csv"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("increase"), std::string::npos) << r.err;
@@ -144,8 +135,8 @@ TEST(ColourCli, SensitivityMatrixCheckerChain) {
     }
     resp << "m" << p << "," << 0.5 * sum << "," << 0.25 * sum << "," << 0.1 * sum << "\n";
   }
-  write(dir / "R.csv", resp.str());
-  write(dir / "B.csv", bands.str());
+  photogonio::test::write_text(dir / "R.csv", resp.str());
+  photogonio::test::write_text(dir / "B.csv", bands.str());
   auto r = run_cli("calibrate sensitivity --responses " + q(dir / "R.csv") + " --bands " + q(dir / "B.csv") +
                    " --method peak --quiet --out " + q(dir / "SSF.csv"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -170,7 +161,7 @@ TEST(ColourCli, SensitivityMatrixCheckerChain) {
   EXPECT_GT(m["residual"]["rms"].get<double>(), 0.0);
 
   // Camera values of a perfect white and three built-in patches (reference from their spectra).
-  write(dir / "rgb.csv",
+  photogonio::test::write_text(dir / "rgb.csv",
         "patch,r,g,b\nperfect_white,1,1,1\nwhite_9.5,0.9,0.9,0.9\nneutral_5,0.19,0.19,0.19\ncyan,0.1,0.3,0."
         "5\n");
   r = run_cli("colour checker --rgb " + q(dir / "rgb.csv") + " --matrix " + q(dir / "M.json") +
@@ -184,16 +175,16 @@ TEST(ColourCli, SensitivityMatrixCheckerChain) {
 
 TEST(ColourCli, CalibrateBadInput) {
   const fs::path dir = photogonio::test::temp_dir("colour-cal-bad");
-  write(dir / "R.csv", "band,r\nb1,1\nb2,2\nb3,3\n");
-  write(dir / "B.csv", "band,wavelength_nm,radiance\nb1,500,1\nb1,501,2\nb1,502,1\nb2,510,1\nb2,511,-2\n");
+  photogonio::test::write_text(dir / "R.csv", "band,r\nb1,1\nb2,2\nb3,3\n");
+  photogonio::test::write_text(dir / "B.csv", "band,wavelength_nm,radiance\nb1,500,1\nb1,501,2\nb1,502,1\nb2,510,1\nb2,511,-2\n");
   auto r = run_cli("calibrate sensitivity --responses " + q(dir / "R.csv") + " --bands " + q(dir / "B.csv") +
                    " --out " + q(dir / "S.csv"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("B.csv:6"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "S.csv"));
   EXPECT_FALSE(fs::exists(dir / "S.csv.json"));
-  write(dir / "M.json", "{\"channels\": [\"r\", \"g\"], \"to_xyz\": [[1, 2], [3]]}");
-  write(dir / "rgb.csv", "patch,r,g\ncyan,1,2\n");
+  photogonio::test::write_text(dir / "M.json", "{\"channels\": [\"r\", \"g\"], \"to_xyz\": [[1, 2], [3]]}");
+  photogonio::test::write_text(dir / "rgb.csv", "patch,r,g\ncyan,1,2\n");
   r = run_cli("colour checker --rgb " + q(dir / "rgb.csv") + " --matrix " + q(dir / "M.json") + " --out " +
               q(dir / "ck"));
   EXPECT_EQ(r.exit_code, 2);

@@ -17,8 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
-
 // A small camera so the tests stay fast: 800 × 60 pixels, focal 2000 px.
 std::string small_setup(double distance_mm = 630.0, const std::string& extra_camera = "") {
   return "[cylinder]\nradius_mm = 56.0\n[camera]\ndistance_mm = " + std::to_string(distance_mm) +
@@ -40,7 +38,7 @@ std::string joined(const std::vector<std::string>& v) {
 
 TEST(GeometryCli, WritesEveryColumnOfTheCentralRowAndTheClosedFormsAgree) {
   const fs::path dir = test::temp_dir("geometry-cli");
-  write(dir / "setup.toml", small_setup());
+  photogonio::test::write_text(dir / "setup.toml", small_setup());
   const auto r = test::run_cli("geometry '" + (dir / "setup.toml").string() + "' --out '" +
                                (dir / "a.csv").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -82,7 +80,7 @@ TEST(GeometryCli, WritesEveryColumnOfTheCentralRowAndTheClosedFormsAgree) {
 
 TEST(GeometryCli, RowsAndStride) {
   const fs::path dir = test::temp_dir("geometry-rows");
-  write(dir / "setup.toml", small_setup());
+  photogonio::test::write_text(dir / "setup.toml", small_setup());
   const auto r = test::run_cli("geometry '" + (dir / "setup.toml").string() +
                                "' --rows 10:20 --stride 4 --out '" + (dir / "a.csv").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -101,7 +99,7 @@ TEST(GeometryCli, RowsAndStride) {
 
 TEST(GeometryCli, BadInputFailsCleanlyAndNothingIsOverwritten) {
   const fs::path dir = test::temp_dir("geometry-bad");
-  write(dir / "bad.toml", small_setup(40.0));
+  photogonio::test::write_text(dir / "bad.toml", small_setup(40.0));
   auto r = test::run_cli("geometry '" + (dir / "bad.toml").string() + "' --out '" + (dir / "a.csv").string() +
                          "'");
   EXPECT_EQ(r.exit_code, 2);
@@ -110,8 +108,8 @@ TEST(GeometryCli, BadInputFailsCleanlyAndNothingIsOverwritten) {
   r = test::run_cli("geometry '" + (dir / "missing.toml").string() + "' --out '" + (dir / "a.csv").string() +
                     "'");
   EXPECT_EQ(r.exit_code, 2);
-  write(dir / "setup.toml", small_setup());
-  write(dir / "a.csv", "keep me\n");
+  photogonio::test::write_text(dir / "setup.toml", small_setup());
+  photogonio::test::write_text(dir / "a.csv", "keep me\n");
   r = test::run_cli("geometry '" + (dir / "setup.toml").string() + "' --out '" + (dir / "a.csv").string() +
                     "'");
   EXPECT_EQ(r.exit_code, 2);
@@ -128,8 +126,8 @@ TEST(GeometryCli, BadInputFailsCleanlyAndNothingIsOverwritten) {
 
 TEST(UncertaintyCli, GumAndMonteCarloWithTable31Inputs) {
   const fs::path dir = test::temp_dir("uncertainty-cli");
-  write(dir / "setup.toml", small_setup());
-  write(dir / "sigmas.toml",
+  photogonio::test::write_text(dir / "setup.toml", small_setup());
+  photogonio::test::write_text(dir / "sigmas.toml",
         "# thesis Table 3.1\n[cylinder]\nradius_mm = 5.0\n[camera]\ndistance_mm = 10.0\npixel_px = 5.0\n"
         "[[light]]\nid = \"*\"\ntheta_deg = 4.0\ndistance_mm = 20.0\n");
   const std::string base = "uncertainty '" + (dir / "setup.toml").string() + "' --sigmas '" +
@@ -219,10 +217,10 @@ void write_ruler_pgm(const fs::path& p, double distance_mm) {
 TEST(CalibrateCli, RulerBeforeAndAfterRefinement) {
   const fs::path dir = test::temp_dir("ruler-cli");
   write_ruler_pgm(dir / "ruler.pgm", 650.0);  // the camera really is 20 mm farther away
-  write(dir / "setup.toml", small_setup(630.0));
+  photogonio::test::write_text(dir / "setup.toml", small_setup(630.0));
   std::string ticks = "# printed ticks\ntheta_s_deg\n";
   for (int t = -80; t <= 80; t += 10) ticks += std::to_string(t) + "\n";
-  write(dir / "ticks.csv", ticks);
+  photogonio::test::write_text(dir / "ticks.csv", ticks);
   const std::string base = "calibrate ruler '" + (dir / "ruler.pgm").string() + "' --setup '" +
                            (dir / "setup.toml").string() + "' --ticks '" + (dir / "ticks.csv").string() +
                            "' --band 20:40 ";

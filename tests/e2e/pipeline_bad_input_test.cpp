@@ -12,15 +12,8 @@ namespace photogonio {
 namespace {
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 void replace_in_file(const fs::path& p, const std::string& from, const std::string& to) {
-  std::string s = slurp(p);
+  std::string s = photogonio::test::read_text(p);
   const auto pos = s.find(from);
   ASSERT_NE(pos, std::string::npos) << from;
   s.replace(pos, from.size(), to);
@@ -65,10 +58,10 @@ TEST_F(ExtractBadInput, AGoodCaptureExtracts) {
   const auto r = extract();
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(out_));
-  const std::string sidecar = slurp(out_.string() + ".json");
+  const std::string sidecar = photogonio::test::read_text(out_.string() + ".json");
   for (const char* key : {"\"setup\"", "\"channels\"", "\"units\"", "\"provenance\"", "\"version\""})
     EXPECT_NE(sidecar.find(key), std::string::npos) << key;
-  const std::string csv = slurp(out_);
+  const std::string csv = photogonio::test::read_text(out_);
   EXPECT_NE(
       csv.find(
           "light_id,theta_l_deg,column,theta_s_deg,theta_i_deg,phi_i_deg,theta_r_deg,phi_r_deg,inplane_i_deg,"

@@ -33,13 +33,6 @@ std::string setup_toml(double radius_mm, double distance_mm, double focal_px, do
 
 using test::q;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // θ_S per column of one row of a setup, through `photogonio geometry` (NaN columns left out).
 std::map<int, double> theta_s_of_row(const fs::path& setup, int row, const fs::path& out) {
   const auto r = test::run_cli("geometry " + q(setup) + " --row " + std::to_string(row) + " --out " + q(out) +
@@ -109,7 +102,7 @@ TEST_F(SimulateRuler, CalibratingAPerturbedSetupOnTheSimulatedRulerRecoversTheTr
   const auto r = test::run_cli("simulate --material munsell-white --setup " + q(dir_ / "truth.toml") +
                                " --exposures 0.16 --seed 5 --ruler --quiet --out " + q(dir_ / "cap"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string text = slurp(dir_ / "cap" / "manifest.toml");
+  const std::string text = photogonio::test::read_text(dir_ / "cap" / "manifest.toml");
   EXPECT_NE(text.find("[ruler]"), std::string::npos) << text;
   EXPECT_NE(text.find("rows = [0, 9]"), std::string::npos) << text;
   ASSERT_TRUE(fs::exists(dir_ / "cap" / "ruler_ticks.csv"));
@@ -155,9 +148,9 @@ TEST_F(SimulateRuler, WithoutTheOptionThereIsNoRulerAndBadRowsAreRefused) {
                                " --exposures 0.16 --seed 5 --quiet --out " + q(dir_ / "plain"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "plain" / "ruler_ticks.csv"));
-  EXPECT_EQ(slurp(dir_ / "plain" / "manifest.toml").find("[ruler]"), std::string::npos);
+  EXPECT_EQ(photogonio::test::read_text(dir_ / "plain" / "manifest.toml").find("[ruler]"), std::string::npos);
   // The same picture apart from the ruler's rows: identical sample strip in the manifest.
-  EXPECT_NE(slurp(dir_ / "plain" / "manifest.toml").find("sample_rows = [13, 18]"), std::string::npos);
+  EXPECT_NE(photogonio::test::read_text(dir_ / "plain" / "manifest.toml").find("sample_rows = [13, 18]"), std::string::npos);
   // calibrate --manifest on it says what is missing.
   auto c = test::run_cli("calibrate ruler " + q(dir_ / "plain" / "L0_0.16s.tif") + " --manifest " +
                          q(dir_ / "plain" / "manifest.toml") + " --out " + q(dir_ / "x.json"));
@@ -188,7 +181,7 @@ TEST_F(SimulateRuler, WithoutTheOptionThereIsNoRulerAndBadRowsAreRefused) {
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_EQ(read_csv(dir_ / "csv" / "ruler_ticks.csv").numbers("theta_s_deg"),
             (std::vector<double>{-40, -20, 0, 20, 40}));
-  EXPECT_NE(slurp(dir_ / "csv" / "manifest.toml").find("rows = [2, 8]"), std::string::npos);
+  EXPECT_NE(photogonio::test::read_text(dir_ / "csv" / "manifest.toml").find("rows = [2, 8]"), std::string::npos);
 }
 
 // A ruler shot saturated at the 14-bit ADC's white level (16383, stated in the TIFF) is refused,

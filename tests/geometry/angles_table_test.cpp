@@ -14,19 +14,13 @@
 namespace photogonio::geometry {
 namespace {
 
-CsvTable parse(const std::string& csv) {
-  const auto p = test::temp_dir("angles_table") / "angles.csv";
-  std::ofstream(p) << csv;
-  return read_csv(p);
-}
-
 TEST(AnglesTable, ColumnsAgreeWithOneAnother) {
   const geometry::Setup setup = default_setup({0.0, -30.0});
   AnglesTableOptions o;
   o.columns = {0, -1, 16};
   o.provenance = "{}";
   const AnglesTable t = angles_table(setup, {setup.camera.principal_y_px}, o);
-  const CsvTable csv = parse(t.csv);
+  const CsvTable csv = parse_csv(t.csv, "angles table");
   ASSERT_EQ(csv.row_count(), t.rows_written);
   ASSERT_GT(t.rows_written, 10u);
   std::size_t per_light[2] = {0, 0};

@@ -10,12 +10,6 @@
 namespace photogonio::geometry {
 namespace {
 
-CsvTable parse(const std::string& csv) {
-  const auto p = test::temp_dir("uncertainty_table") / "u.csv";
-  std::ofstream(p) << csv;
-  return read_csv(p);
-}
-
 TEST(UncertaintyTable, ALightsAngleMovesOnlyTheIncidence) {
   // θ_S and the view direction do not depend on the light: only u(inplane_i) can be non-zero.
   const geometry::Setup setup = default_setup({0.0, -30.0});
@@ -26,7 +20,7 @@ TEST(UncertaintyTable, ALightsAngleMovesOnlyTheIncidence) {
   o.stride = 32;
   o.provenance = "{}";
   const UncertaintyTable t = uncertainty_table(setup, sigmas, o);
-  const CsvTable csv = parse(t.csv);
+  const CsvTable csv = parse_csv(t.csv, "uncertainty table");
   ASSERT_EQ(csv.row_count(), t.rows_written);
   ASSERT_GT(t.rows_written, 4u);
   EXPECT_EQ(t.left_out, 0u);

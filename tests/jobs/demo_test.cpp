@@ -10,7 +10,7 @@
 namespace photogonio::jobs {
 namespace {
 
-std::string message_of(const DemoOptions& o) {
+std::string demo_error(const DemoOptions& o) {
   try {
     run_demo(o);
   } catch (const InputError& e) {
@@ -24,13 +24,13 @@ TEST(Demo, RefusesBadOptionsAndWritesNothing) {
   o.out = test::temp_dir("demo_options") / "out";
   o.quiet = true;
   o.render_px = 4097;
-  EXPECT_NE(message_of(o).find("--render-px"), std::string::npos);
+  EXPECT_NE(demo_error(o).find("--render-px"), std::string::npos);
   o.render_px = 0;
   o.render_spp = 0;
-  EXPECT_NE(message_of(o).find("--render-spp"), std::string::npos);
+  EXPECT_NE(demo_error(o).find("--render-spp"), std::string::npos);
   o.render_spp = 1;
   o.materials.clear();
-  EXPECT_EQ(message_of(o), "--materials: give at least one material");
+  EXPECT_EQ(demo_error(o), "--materials: give at least one material");
   EXPECT_FALSE(std::filesystem::exists(o.out));
 }
 

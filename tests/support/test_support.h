@@ -20,6 +20,8 @@ std::filesystem::path temp_dir(const std::string& tag);
 std::string q(const std::filesystem::path& p);
 // A whole file as bytes (binary read), and a JSON file parsed.
 std::string read_text(const std::filesystem::path& p);
+// Writes `text` to p (replacing it); throws std::runtime_error when the file cannot be written.
+void write_text(const std::filesystem::path& p, const std::string& text);
 nlohmann::json read_json(const std::filesystem::path& p);
 
 struct CliResult {

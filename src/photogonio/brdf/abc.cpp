@@ -99,7 +99,7 @@ class Abc final : public Model {
 ModelInfo abc_info() {
   return {
       "abc",
-      "ABC (Loew et al. 2012): kd/pi + A/(1 + B(1 - n.h))^C F G/(pi cos i cos r) (thesis Eq 2.19-2.20), "
+      "ABC (Loew et al. 2012): kd/pi + A/(1 + B(1 - n.h))^C F G/(pi cos i cos r) [Sole2019, Eq 2.19-2.20], "
       "convention and bounds of the 100 published MERL fits",
       [](const nlohmann::json& d, const std::string& src) {
         // Search ranges hold all 100 fits of merl_fits_abc.csv: kd 0–0.41, A 0.078–5710,

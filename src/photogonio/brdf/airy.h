@@ -1,10 +1,10 @@
 #pragma once
 // Reflectance of one non-absorbing dielectric film (index n_film, thickness d) between air and a
 // dielectric substrate (index n_substrate): the Airy summation of the multiply reflected waves
-// (Born & Wolf, Principles of Optics, §7.6.1 Eq 58; [Belcour2017, §3]).
+// ([Born1999, §7.6.1 Eq 58]; [Belcour2017, §3]).
 //
 // With real amplitude coefficients r01 (air → film) and r12 (film → substrate) of one
-// polarisation (Born & Wolf §1.5.2 Eq 21), the sign of each coefficient is its phase shift
+// polarisation ([Born1999, §1.5.2 Eq 21]), the sign of each coefficient is its phase shift
 // (0 or π: [Belcour2017, §3], dielectric interfaces), and the Airy reflectance
 //   R = |(r01 + r12 e^{iΦ}) / (1 + r01 r12 e^{iΦ})|²
 // equals, with x = r01 r12 and T = (1 − r01²)(1 − r12²) the product of the two intensity

@@ -119,9 +119,9 @@ class CookTorrance final : public Model {
 
 ModelInfo cook_torrance_info() {
   return {"cook-torrance",
-          "Cook-Torrance 1982: kd/pi + ks F D G/(pi cos i cos r), Beckmann D (thesis Eq 2.18), G (Eq 2.17), "
+          "Cook-Torrance 1982: kd/pi + ks F D G/(pi cos i cos r), Beckmann D and G [Sole2019, Eq 2.17-2.18], "
           "exact "
-          "unpolarised Fresnel; eta null -> F = 1; variant paper-v ties kd = 1 - ks (Paper V)",
+          "unpolarised Fresnel; eta null -> F = 1; variant paper-v ties kd = 1 - ks [PaperV]",
           [](const nlohmann::json& description, const std::string& src) {
             nlohmann::json d = description;
             const auto variant = read_string_option(d, "variant", {"standard", "paper-v"}, "standard", src);

@@ -168,7 +168,7 @@ std::unique_ptr<Model> make_lafortune(const nlohmann::json& d, const std::string
       names.push_back("cy");
       if (lobe.contains("cy") && (!lobe.contains("cx") || lobe["cy"] != lobe["cx"]))
         throw InputError(src, 0, where + ".cy",
-                         "the normalised form ties cy to cx (Paper VII Eq 10): omit cy");
+                         "the normalised form ties cy to cx [PaperVII, Eq 10]: omit cy");
     }
     check_keys(lobe, names, src, where + ".");
     nlohmann::json lobe_values = lobe;
@@ -189,14 +189,14 @@ std::unique_ptr<Model> make_lafortune(const nlohmann::json& d, const std::string
 }  // namespace
 
 ModelInfo lafortune_info() {
-  return {
-      "lafortune",
-      "Lafortune 1997: kd/pi + sum ks max(0, cx lx vx + cy ly vy + cz lz vz)^n (thesis Eq 2.14); normalised: "
-      "x (n+2)/(2 pi max(|cx|,|cz|)^n), cy = cx (Paper VII Eq 10)",
-      make_lafortune,
-      // Fitted isotropic from in-plane samples ([Lafortune1997] uses cx = cy for isotropic
-      // materials).
-      {{"lobes[0].cx", "lobes[0].cy"}}};
+  return {"lafortune",
+          "Lafortune 1997: kd/pi + sum ks max(0, cx lx vx + cy ly vy + cz lz vz)^n [Sole2019, Eq 2.14]; "
+          "normalised: "
+          "x (n+2)/(2 pi max(|cx|,|cz|)^n), cy = cx [PaperVII, Eq 10]",
+          make_lafortune,
+          // Fitted isotropic from in-plane samples ([Lafortune1997] uses cx = cy for isotropic
+          // materials).
+          {{"lobes[0].cx", "lobes[0].cy"}}};
 }
 
 }  // namespace photogonio::brdf::detail

@@ -36,7 +36,7 @@ class Lambert final : public Model {
 }  // namespace
 
 ModelInfo lambert_info() {
-  return {"lambert", "Lambertian diffuse: f = kd/pi (thesis Eq 2.10)",
+  return {"lambert", "Lambertian diffuse: f = kd/pi [Sole2019, Eq 2.10]",
           [](const nlohmann::json& d, const std::string& src) {
             std::vector<ParamSpec> specs{{.name = "kd",
                                           .meaning = "diffuse reflectance (albedo)",

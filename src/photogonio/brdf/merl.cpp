@@ -15,7 +15,6 @@
 namespace photogonio::brdf {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Rodrigues rotation of v about a unit axis by angle a.
 Eigen::Vector3d rotate(const Eigen::Vector3d& v, const Eigen::Vector3d& axis, double a) {

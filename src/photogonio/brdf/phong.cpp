@@ -119,7 +119,7 @@ std::unique_ptr<Model> make_phong(const nlohmann::json& d, const std::string& sr
 ModelInfo phong_info() {
   return {
       "phong",
-      "Phong camera signal kd cos i + ks cos^n rho as reflectance, divided by pi cos i (thesis Eq 2.11)",
+      "Phong camera signal kd cos i + ks cos^n rho as reflectance, divided by pi cos i [Sole2019, Eq 2.11]",
       [](const nlohmann::json& d, const std::string& s) { return make_phong(d, s, PhongForm::reflectance); }};
 }
 ModelInfo phong_colour_info() {

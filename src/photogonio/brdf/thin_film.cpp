@@ -1,13 +1,13 @@
 // Thin-film interference microfacet model ("thin-film"): a Lambertian base plus a microfacet lobe
 // whose Fresnel factor is the Airy reflectance of one dielectric film on a dielectric substrate
-// ([Belcour2017, §3–4]; Walter et al. 2007, Eq 20):
+// ([Belcour2017, §3–4]; [Walter2007, Eq 20]):
 //   f(λ) = kd/π + D(h) G(l, v) F_film(cos θ_d, λ) / (4 cos θ_i cos θ_o),
 // D GGX (Walter et al. 2007, Eq 33) or Beckmann (Eq 25), separable Smith G = G1(l) G1(v) with
 // G1 = 1/(1 + Λ) (Walter et al. 2007, Eq 23; Heitz 2014, Eqs 72 and 86).
 //
 // The model is defined per wavelength and evaluated in camera channels,
 //   F_k = Σ_i Q_k(λ_i) I(λ_i) F(λ_i) Δλ_i / Σ_i Q_k(λ_i) I(λ_i) Δλ_i
-// (Paper VI Eq 4–5: camera sensitivity Q_k, light SPD I), on a grid uniform in wavenumber
+// [PaperVI, Eq 4–5] (camera sensitivity Q_k, light SPD I), on a grid uniform in wavenumber
 // ν = 1/λ (380–780 nm) so that cos Φ_i = cos(2π OPD ν_i) follows by rotation. This is the
 // per-wavelength sum; [Belcour2017, §4]'s Fourier-space integration evaluates the same
 // integral term by term with Gaussian fits of the CIE observer, which a measured camera's

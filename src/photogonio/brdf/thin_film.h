@@ -2,7 +2,7 @@
 // The spectral side of the thin-film model: per-channel weights that turn a reflectance defined
 // per wavelength into a camera channel's value under a light,
 //   F_k = Σ_i W(i, k) F(λ_i),  W(i, k) = Q_k(λ_i) I(λ_i) Δλ_i / Σ_j Q_k(λ_j) I(λ_j) Δλ_j
-// (Paper VI Eq 4–5), on a grid uniform in wavenumber ν = 1/λ over 380–780 nm.
+// [PaperVI, Eq 4–5], on a grid uniform in wavenumber ν = 1/λ over 380–780 nm.
 #include <string>
 #include <vector>
 

@@ -13,13 +13,6 @@ namespace {
 double gaussian(double l, double mu, double sigma) { return std::exp(-0.5 * std::pow((l - mu) / sigma, 2)); }
 
 // Value of a reflectance-like spectrum, linearly interpolated and extended with its end values.
-double at_clamped(const Spectrum& s, double wl) {
-  if (s.empty()) return 0.0;
-  if (wl <= s.wavelength_nm.front()) return s.value.front();
-  if (wl >= s.wavelength_nm.back()) return s.value.back();
-  return s.at(wl);
-}
-
 }  // namespace
 
 std::size_t Camera::channel_index(const std::string& channel) const {
@@ -135,7 +128,7 @@ std::vector<double> camera_radiance_factor(const Camera& camera, const Spectrum&
     for (std::size_t i = 0; i < q.size(); ++i) {
       const double l = q.wavelength_nm[i];
       const double gi = q.value[i] * illuminant.at(l) * w[i];
-      num += gi * at_clamped(radiance_factor, l);
+      num += gi * radiance_factor.at_clamped(l);
       den += gi;
     }
     // [PaperVI, Eq 4–5]: β_k = k Σ ḡ I β Δλ, k = 100 / Σ ḡ I Δλ (white_value in place of 100).

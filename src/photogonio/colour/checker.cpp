@@ -9,16 +9,6 @@
 
 namespace photogonio::colour {
 
-namespace {
-
-double at_clamped(const Spectrum& s, double wl) {
-  if (wl <= s.wavelength_nm.front()) return s.value.front();
-  if (wl >= s.wavelength_nm.back()) return s.value.back();
-  return s.at(wl);
-}
-
-}  // namespace
-
 DifferenceStats difference_stats(const std::vector<double>& v, const std::vector<std::string>& names) {
   DifferenceStats s;
   if (v.empty()) return s;
@@ -135,7 +125,7 @@ SimulatedChecker simulate_checker(const Camera& camera, const Spectrum& illumina
   for (std::size_t i = 0; i < patches.size(); ++i) {
     Spectrum radiance;
     radiance.wavelength_nm = grid;
-    for (double l : grid) radiance.value.push_back(illuminant.at(l) * at_clamped(patches[i].spectrum, l));
+    for (double l : grid) radiance.value.push_back(illuminant.at(l) * patches[i].spectrum.at_clamped(l));
     const auto c = camera_signal(camera, radiance);  // [PaperIII, Eq 12]
     for (std::size_t k = 0; k < c.size(); ++k)
       cam(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = c[k];

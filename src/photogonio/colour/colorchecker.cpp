@@ -6,7 +6,7 @@ namespace photogonio::colour {
 
 namespace {
 
-std::vector<NamedSpectrum> load() {
+std::vector<NamedSpectrum> load_patches() {
   // BabelColor average of 30 ColorChecker Classic charts [Pascale2006].
   const embedded::Table& t = embedded::table("colorchecker_babelcolor_average");
   std::vector<NamedSpectrum> patches;
@@ -25,7 +25,7 @@ std::vector<NamedSpectrum> load() {
 }  // namespace
 
 const std::vector<NamedSpectrum>& colorchecker_patches() {
-  static const std::vector<NamedSpectrum> patches = load();
+  static const std::vector<NamedSpectrum> patches = load_patches();
   return patches;
 }
 

@@ -9,14 +9,6 @@ namespace photogonio::colour {
 
 namespace {
 
-// Linear interpolation, extended with the end values outside the sampled range.
-double at_clamped(const Spectrum& s, double wl) {
-  if (s.empty()) return 0.0;
-  if (wl <= s.wavelength_nm.front()) return s.value.front();
-  if (wl >= s.wavelength_nm.back()) return s.value.back();
-  return s.at(wl);
-}
-
 // The summation grid: `step_nm` steps over the illuminant's range within the CMF's 360–830 nm.
 std::vector<double> summation_grid(const Spectrum& illuminant, const ColourMatchingFunctions& c,
                                    double step_nm) {
@@ -71,7 +63,7 @@ XYZ reflectance_to_xyz(const Spectrum& reflectance, const Spectrum& illuminant, 
   const Weights w = weights(illuminant, observer, rule, step_nm);
   XYZ out;
   for (std::size_t i = 0; i < w.grid.size(); ++i) {
-    const double r = at_clamped(reflectance, w.grid[i]);
+    const double r = reflectance.at_clamped(w.grid[i]);
     out.X += w.wx[i] * r;
     out.Y += w.wy[i] * r;
     out.Z += w.wz[i] * r;

@@ -152,7 +152,7 @@ nlohmann::json matrix_json(const ColourMatrix& m) {
           {"observer", m.observer},
           {"method", m.method},
           {"convention",
-           "XYZ = to_xyz * camera; rows X, Y, Z; columns the channels (the transpose of Paper II's M)"},
+           "XYZ = to_xyz * camera; rows X, Y, Z; columns the channels (the transpose of [PaperII]'s M)"},
           {"to_xyz", rows},
           {"residual", {{"rms", m.residual_rms}, {"relative", m.residual_relative}}}};
 }

@@ -7,7 +7,7 @@ namespace photogonio::colour {
 
 namespace {
 
-ColourMatchingFunctions load(const char* name) {
+ColourMatchingFunctions load_cmf(const char* name) {
   const embedded::Table& t = embedded::table(name);
   ColourMatchingFunctions c;
   for (std::size_t r = 0; r < t.rows; ++r) {
@@ -30,8 +30,8 @@ std::string observer_name(Observer observer) { return std::string(enum_name(obse
 
 const ColourMatchingFunctions& cmf(Observer observer) {
   // [CIE015:2018, Table 2] (CIE 1931 2°) and Table 3 (CIE 1964 10°), 1 nm.
-  static const ColourMatchingFunctions k1931 = load("cie1931_2deg_cmf");
-  static const ColourMatchingFunctions k1964 = load("cie1964_10deg_cmf");
+  static const ColourMatchingFunctions k1931 = load_cmf("cie1931_2deg_cmf");
+  static const ColourMatchingFunctions k1964 = load_cmf("cie1964_10deg_cmf");
   return observer == Observer::cie1931_2deg ? k1931 : k1964;
 }
 

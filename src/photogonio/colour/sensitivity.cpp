@@ -99,7 +99,7 @@ Camera sensitivity_peak_estimate(const MonochromatorData& data) {
     order.emplace_back(band_shape(data.bands[i].radiance).peak_nm, i);
   std::sort(order.begin(), order.end());
   Camera c;
-  c.name = "peak estimate (Paper II Eq 4)";
+  c.name = "peak estimate [PaperII, Eq 4]";
   c.channels = data.channels;
   c.sensitivity.resize(data.channels.size());
   for (const auto& [peak, i] : order) {

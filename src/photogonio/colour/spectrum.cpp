@@ -19,6 +19,13 @@ double Spectrum::at(double wl) const {
   return value[lo] + t * (value[hi] - value[lo]);
 }
 
+double Spectrum::at_clamped(double wl) const {
+  if (empty()) return 0.0;
+  if (wl <= wavelength_nm.front()) return value.front();
+  if (wl >= wavelength_nm.back()) return value.back();
+  return at(wl);
+}
+
 void validate(const Spectrum& s, const std::string& source) {
   if (s.wavelength_nm.size() != s.value.size())
     throw InputError(source, 0, "",

@@ -13,6 +13,8 @@ struct Spectrum {
   bool empty() const { return wavelength_nm.empty(); }
   // Linear interpolation at one wavelength; 0 outside the sampled range.
   double at(double wavelength_nm) const;
+  // Linear interpolation, held at the end values outside the sampled range; 0 when empty.
+  double at_clamped(double wavelength_nm) const;
 };
 
 // Throws InputError (naming `source`) unless the grid is strictly increasing, finite and sized.

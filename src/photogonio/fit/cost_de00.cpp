@@ -30,11 +30,10 @@ class De00Cost final : public CostFunction {
 }  // namespace
 
 CostInfo de00_cost() {
-  return {
-      .kind = CostKind::de00,
-      .definition = "mean_p dE00(Lab_m, Lab_e), Lab of M (pi f) relative to M 1, needs --matrix (Paper V)",
-      .needs_matrix = true,
-      .factory = [](const SampleSet& s, double w) { return std::make_unique<De00Cost>(s, w); }};
+  return {.kind = CostKind::de00,
+          .definition = "mean_p dE00(Lab_m, Lab_e), Lab of M (pi f) relative to M 1, needs --matrix [PaperV]",
+          .needs_matrix = true,
+          .factory = [](const SampleSet& s, double w) { return std::make_unique<De00Cost>(s, w); }};
 }
 
 }  // namespace photogonio::fit::detail

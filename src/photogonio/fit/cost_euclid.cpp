@@ -25,7 +25,7 @@ class EuclidCost final : public CostFunction {
 
 CostInfo euclid_cost() {
   return {.kind = CostKind::euclid,
-          .definition = "sum_p ||f_m - f_e|| over the camera channels (Paper II Eq 9)",
+          .definition = "sum_p ||f_m - f_e|| over the camera channels [PaperII, Eq 9]",
           .factory = [](const SampleSet& s, double) { return std::make_unique<EuclidCost>(s); }};
 }
 

@@ -33,7 +33,7 @@ class EuclidXyzCost final : public CostFunction {
 
 CostInfo euclid_xyz_cost() {
   return {.kind = CostKind::euclid_xyz,
-          .definition = "sum_p ||XYZ_m - XYZ_e||, XYZ = M (pi f), needs --matrix (Paper VI Eq 10)",
+          .definition = "sum_p ||XYZ_m - XYZ_e||, XYZ = M (pi f), needs --matrix [PaperVI, Eq 10]",
           .needs_matrix = true,
           .factory = [](const SampleSet& s, double) { return std::make_unique<EuclidXyzCost>(s); }};
 }

@@ -1,4 +1,4 @@
-// rms: Σ_c √(mean_p w (f_m − f_e)²) [PaperIV]; [PaperVI].
+// rms: Σ_c √(mean_p w (f_m − f_e)²) [PaperIV], [PaperVI].
 #include <cmath>
 
 #include "photogonio/fit/costs.h"
@@ -29,7 +29,7 @@ class RmsCost final : public CostFunction {
 
 CostInfo rms_cost() {
   return {.kind = CostKind::rms,
-          .definition = "sum_c sqrt(mean_p (f_m - f_e)^2) (Paper IV; Paper VI)",
+          .definition = "sum_c sqrt(mean_p (f_m - f_e)^2) [PaperIV], [PaperVI]",
           .factory = [](const SampleSet& s, double w) { return std::make_unique<RmsCost>(s, w); }};
 }
 

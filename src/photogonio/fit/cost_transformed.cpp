@@ -62,14 +62,14 @@ CostInfo transformed_cost(CostKind kind, std::string definition, Transform g) {
 }  // namespace
 
 CostInfo m1_cost() {
-  return transformed_cost(CostKind::m1, "sum_c sqrt(mean_p [(f_m - f_e) cos i]^2) (Paper VII Eq 8)",
+  return transformed_cost(CostKind::m1, "sum_c sqrt(mean_p [(f_m - f_e) cos i]^2) [PaperVII, Eq 8]",
                           [](double x) { return x; });
 }
 
 CostInfo m2_cost() {
   return transformed_cost(
       CostKind::m2,
-      "sum_c sqrt(mean_p [ln(1 + f_m cos i) - ln(1 + f_e cos i)]^2) (Paper VII Eq 9; Low et al. "
+      "sum_c sqrt(mean_p [ln(1 + f_m cos i) - ln(1 + f_e cos i)]^2) ([PaperVII, Eq 9]; Low et al. "
       "2012)",
       [](double x) { return std::log1p(std::max(x, -0.999999)); });
 }

@@ -75,7 +75,7 @@ std::vector<std::string> header(const std::vector<std::string>& channels) {
   return h;
 }
 
-std::string num(double v) { return std::isfinite(v) ? format_number(v) : ""; }
+std::string csv_number(double v) { return std::isfinite(v) ? format_number(v) : ""; }
 
 std::vector<std::string> result_row(const Job& j, const FitResult& r) {
   const auto& a = r.all;
@@ -86,21 +86,21 @@ std::vector<std::string> result_row(const Job& j, const FitResult& r) {
                                cost_name(j.cost),
                                optimizer_name(j.optimizer),
                                std::to_string(j.seed),
-                               num(r.cost_value),
+                               csv_number(r.cost_value),
                                std::to_string(r.optimization.evaluations),
-                               num(r.time_s),
+                               csv_number(r.time_s),
                                std::to_string(r.train.samples),
                                std::to_string(r.test.samples),
-                               num(a.delta_err_p_mean),
-                               num(a.err),
-                               a.colour ? num(a.colour->duv_mean) : "",
-                               a.colour ? num(a.colour->de00_mean) : "",
-                               r.test.samples ? num(r.test.delta_err_p_mean) : "",
-                               r.test.samples && r.test.colour ? num(r.test.colour->duv_mean) : ""};
-  for (double v : a.delta_err_p) row.push_back(num(v));
-  for (double v : a.rms) row.push_back(num(v));
+                               csv_number(a.delta_err_p_mean),
+                               csv_number(a.err),
+                               a.colour ? csv_number(a.colour->duv_mean) : "",
+                               a.colour ? csv_number(a.colour->de00_mean) : "",
+                               r.test.samples ? csv_number(r.test.delta_err_p_mean) : "",
+                               r.test.samples && r.test.colour ? csv_number(r.test.colour->duv_mean) : ""};
+  for (double v : a.delta_err_p) row.push_back(csv_number(v));
+  for (double v : a.rms) row.push_back(csv_number(v));
   std::string params;
-  for (const auto& p : r.parameters) params += (params.empty() ? "" : ";") + p.label + "=" + num(p.value);
+  for (const auto& p : r.parameters) params += (params.empty() ? "" : ";") + p.label + "=" + csv_number(p.value);
   row.push_back(params);
   return row;
 }
@@ -319,17 +319,17 @@ StudyResult run_study(const measure::SampleTable& table, const StudyOptions& o, 
   CsvWriter w({"model", "cost", "optimizer", "subset_size", "metric", "n", "min", "q1", "median", "q3", "max",
                "whisker_low", "whisker_high", "outliers"});
   w.comment(
-      "photogonio study: box-and-whisker statistics over every subset of each size (Paper VI Fig 7, 9)");
+      "photogonio study: box-and-whisker statistics over every subset of each size [PaperVI, Fig 7, 9]");
   w.comment("metrics evaluated on every usable sample; quartiles Hyndman-Fan type 7; whiskers 1.5 IQR");
   for (const auto& [key, ms] : groups)
     for (const auto& m : metrics) {
       if (!ms.count(m)) continue;
       const BoxStats b = box_stats(ms.at(m));
       std::string outl;
-      for (double x : b.outliers) outl += (outl.empty() ? "" : ";") + num(x);
+      for (double x : b.outliers) outl += (outl.empty() ? "" : ";") + csv_number(x);
       w.row({std::get<0>(key), std::get<1>(key), std::get<2>(key), std::to_string(std::get<3>(key)), m,
-             std::to_string(b.n), num(b.min), num(b.q1), num(b.median), num(b.q3), num(b.max),
-             num(b.whisker_low), num(b.whisker_high), outl});
+             std::to_string(b.n), csv_number(b.min), csv_number(b.q1), csv_number(b.median), csv_number(b.q3), csv_number(b.max),
+             csv_number(b.whisker_low), csv_number(b.whisker_high), outl});
     }
   write_text_atomic(res.summary_csv, w.str());
   return res;

@@ -32,7 +32,7 @@ AnglesTable angles_table(const Setup& setup, const std::vector<double>& rows, co
                  "irradiance_rel",
                  "usable"});
   csv.comment(std::string("photogonio geometry: ") +
-              (o.closed_form ? "thesis closed forms (Paper IV Eq 1-2, Paper III Eq 7, 9), in plane"
+              (o.closed_form ? "closed forms [PaperIV, Eq 1-2], [PaperIII, Eq 7 and 9], in plane"
                              : "exact 3D model (docs/geometry.md)"));
   csv.comment(
       "angles in degrees; l, v unit vectors in the local frame x = Y x n, y = +Y, z = n; "

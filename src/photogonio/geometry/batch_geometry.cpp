@@ -11,12 +11,12 @@
 #include "photogonio/geometry/camera_model.h"
 #include "photogonio/geometry/pixel_geometry.h"
 #include "photogonio/geometry/surface_kernel.h"
+#include "photogonio/core/units.h"
 
 namespace photogonio::geometry {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 PixelRegion resolve(const Setup& setup, PixelRegion r) {
   if (r.col_end < 0) r.col_end = setup.camera.width_px;

@@ -309,7 +309,7 @@ std::string per_sample_csv(const measure::SampleTable& samples, const Comparison
   w.comment("photogonio compare: per-sample comparison with the reference instrument (radiance factor beta)");
   w.comment(
       "rel_<c> = ours/ref - 1; z_<c> = (ours - ref) / sqrt(u_ours^2 + u_angle^2 + u_ref^2); "
-      "rel_delta_y: Paper III Eq 15; delta_uv: Paper VI Eq 13");
+      "rel_delta_y: [PaperIII, Eq 15]; delta_uv: [PaperVI, Eq 13]");
   auto num = [](double v) { return std::isfinite(v) ? format_number(v) : std::string("nan"); };
   for (const auto& s : c.samples) {
     const std::size_t i = s.sample;
@@ -359,7 +359,8 @@ std::string per_light_csv(const Comparison& c) {
     for (const char* n : {"mean_delta_e00", "median_delta_e00", "max_delta_e00"}) h.push_back(n);
   CsvWriter w(h);
   w.comment(
-      "photogonio compare: per-light summary; delta_err_p in percent (thesis Eq 3.5); within_<c>: fraction "
+      "photogonio compare: per-light summary; delta_err_p in percent [Sole2019, Eq 3.5]; within_<c>: "
+      "fraction "
       "with |z| <= " +
       format_number(c.options.coverage_factor));
   auto num = [](double v) { return std::isfinite(v) ? format_number(v) : std::string("nan"); };

@@ -61,7 +61,7 @@ ChannelReference to_camera_channels(const ReferenceTable& table, const colour::C
   require_spectral(table, "camera channels");
   const ReferenceTable beta = to_radiance_factor(table);
   return apply_weights(beta, camera_conversion_weights(camera, light_spd, beta.wavelength_nm),
-                       camera.channels, "camera '" + camera.name + "' channels by Paper VI Eq 5");
+                       camera.channels, "camera '" + camera.name + "' channels by [PaperVI, Eq 5]");
 }
 
 ChannelReference to_xyz_channels(const ReferenceTable& table, const colour::Spectrum& light_spd,

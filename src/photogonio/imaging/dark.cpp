@@ -8,7 +8,7 @@ namespace photogonio::imaging {
 
 namespace {
 
-std::string shape(const Image& i) {
+std::string frame_shape(const Image& i) {
   return std::to_string(i.width) + "x" + std::to_string(i.height) + "x" + std::to_string(i.channels) +
          " (rows from " + std::to_string(i.meta.row_offset) + ")";
 }
@@ -16,7 +16,7 @@ std::string shape(const Image& i) {
 void require_same(const Image& a, const Image& b, const std::string& what) {
   if (!a.same_shape(b) || a.meta.row_offset != b.meta.row_offset)
     throw InputError(b.meta.source, 0, what,
-                     "is " + shape(b) + " but '" + a.meta.source + "' is " + shape(a) + ": sizes differ");
+                     "is " + frame_shape(b) + " but '" + a.meta.source + "' is " + frame_shape(a) + ": sizes differ");
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ namespace {
 
 constexpr int kMaxFrames = 32;
 
-std::string shape(int w, int h, int c) {
+std::string size_text(int w, int h, int c) {
   return std::to_string(w) + "x" + std::to_string(h) + "x" + std::to_string(c);
 }
 
@@ -41,15 +41,15 @@ Bracket validate(const std::vector<BracketFrame>& frames, const HdrOptions& opti
     const Image& im = *frames[k].image;
     if (!im.same_shape(first) || im.meta.row_offset != first.meta.row_offset)
       throw InputError(im.meta.source, 0, "",
-                       "is " + shape(im.width, im.height, im.channels) + " but '" + first.meta.source +
-                           "' is " + shape(first.width, first.height, first.channels) +
+                       "is " + size_text(im.width, im.height, im.channels) + " but '" + first.meta.source +
+                           "' is " + size_text(first.width, first.height, first.channels) +
                            ": every exposure of a bracket must have the same size");
     if (frames[k].dark) {
       const Image& d = *frames[k].dark;
       if (!d.same_shape(im) || d.meta.row_offset != im.meta.row_offset)
         throw InputError(d.meta.source, 0, "dark",
-                         "is " + shape(d.width, d.height, d.channels) + " but its image '" + im.meta.source +
-                             "' is " + shape(im.width, im.height, im.channels));
+                         "is " + size_text(d.width, d.height, d.channels) + " but its image '" + im.meta.source +
+                             "' is " + size_text(im.width, im.height, im.channels));
     }
     t[k] = im.meta.exposure_s;
     if (!std::isfinite(t[k]) || t[k] <= 0)
@@ -218,8 +218,8 @@ HdrResult merge_linear_files(const std::vector<BracketFile>& files, const HdrOpt
     const ImageHeader& h0 = headers.front();
     if (h.width != h0.width || h.height != h0.height || h.channels != h0.channels)
       throw InputError(f.path.string(), 0, "",
-                       "is " + shape(h.width, h.height, h.channels) + " but '" + files[0].path.string() +
-                           "' is " + shape(h0.width, h0.height, h0.channels) +
+                       "is " + size_text(h.width, h.height, h.channels) + " but '" + files[0].path.string() +
+                           "' is " + size_text(h0.width, h0.height, h0.channels) +
                            ": every exposure of a bracket must have the same size");
     if (!std::isfinite(h.meta.exposure_s) || h.meta.exposure_s <= 0)
       throw InputError(f.path.string(), 0, "exposure_s",

@@ -8,12 +8,12 @@
 
 #include "photogonio/core/error.h"
 #include "photogonio/imaging/hdr.h"
+#include "photogonio/core/units.h"
 
 namespace photogonio::imaging {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double median_of(std::vector<double> v) {
   const std::size_t n = v.size();

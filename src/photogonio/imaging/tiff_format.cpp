@@ -16,6 +16,7 @@
 
 #include "photogonio/core/error.h"
 #include "photogonio/core/output.h"
+#include "photogonio/core/units.h"
 
 namespace photogonio::imaging::detail {
 
@@ -23,7 +24,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // TIFF 6.0 tag numbers and field types.
 enum Tag : std::uint16_t {
