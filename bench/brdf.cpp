@@ -1,11 +1,16 @@
-// Evaluations per second of every model on batches of 10⁶ direction pairs, with the
-// ratio to lambert measured in the same run (counter vs_lambert).
+// Evaluations per CPU second of every model on batches of 10⁶ direction pairs: the vector
+// kernels of Model::eval (BM_<model>, dispatched to this CPU's best instruction set, or to the
+// one named by $PHOTOGONIO_SIMD_TARGET: AVX3, AVX2, SSE4, SSSE3, EMU128) and the scalar
+// reference loop (BM_<model>_scalar) in the same run. Times are process CPU time;
+// scripts/bench-brdf-numpy sets them against NumPy's vectorised evaluation of the same formulas.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
+#include <cstdlib>
+#include <iostream>
 #include <random>
 
 #include "photogonio/brdf/registry.h"
+#include "photogonio/brdf/simd/kernels.h"
 #include "photogonio/core/units.h"
 
 namespace {
@@ -13,6 +18,7 @@ namespace {
 using namespace photogonio;
 constexpr std::size_t kBatch = 1000000;
 
+// Both directions uniform over the upper hemisphere (cos θ uniform, as scripts/bench-brdf-numpy).
 const brdf::DirectionBatch& batch() {
   static const brdf::DirectionBatch b = [] {
     brdf::DirectionBatch d;
@@ -29,33 +35,42 @@ const brdf::DirectionBatch& batch() {
   return b;
 }
 
-double& lambert_rate() {
-  static double r = 0.0;
-  return r;
-}
+// $PHOTOGONIO_SIMD_TARGET, when set, names the instruction set the kernels run.
+const bool kTargetChosen = [] {
+  const char* wanted = std::getenv("PHOTOGONIO_SIMD_TARGET");
+  if (wanted == nullptr || *wanted == '\0') return false;
+  for (const auto t : brdf::simd::available_targets())
+    if (brdf::simd::target_name(t) == wanted) {
+      brdf::simd::force_target(t);
+      return true;
+    }
+  std::cerr << "PHOTOGONIO_SIMD_TARGET=" << wanted << " is not available here\n";
+  std::exit(2);
+}();
 
-void run(benchmark::State& state, const char* json) {
+void run(benchmark::State& state, const char* json, bool scalar) {
   const auto model = brdf::make_model(nlohmann::json::parse(json), "bench");
   Eigen::ArrayXXd f(static_cast<Eigen::Index>(kBatch), static_cast<Eigen::Index>(model->channel_count()));
   const auto& b = batch();
-  double seconds = 0.0;
   for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    model->eval(b, f);
+    if (scalar)
+      model->eval_scalar(b, f);
+    else
+      model->eval(b, f);
     benchmark::DoNotOptimize(f.data());
     benchmark::ClobberMemory();
-    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
-  const double rate = static_cast<double>(state.iterations()) * kBatch / seconds;
-  if (model->name() == "lambert") lambert_rate() = rate;
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * kBatch));
-  state.counters["Mevals_per_s"] = rate / 1e6;
-  if (lambert_rate() > 0) state.counters["vs_lambert"] = rate / lambert_rate();
+  state.counters["Mevals_per_s"] =
+      benchmark::Counter(static_cast<double>(kBatch) / 1e6, benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(scalar ? "scalar" : brdf::simd::active_target());
 }
 
-#define PHOTOGONIO_BRDF_BENCH(name, json)               \
-  void BM_##name(benchmark::State& s) { run(s, json); } \
-  BENCHMARK(BM_##name)->Unit(benchmark::kMillisecond)->MinTime(0.5)
+#define PHOTOGONIO_BRDF_BENCH(name, json)                                                     \
+  void BM_##name(benchmark::State& s) { run(s, json, false); }                                \
+  void BM_##name##_scalar(benchmark::State& s) { run(s, json, true); }                        \
+  BENCHMARK(BM_##name)->Unit(benchmark::kMillisecond)->MinTime(0.5)->MeasureProcessCPUTime(); \
+  BENCHMARK(BM_##name##_scalar)->Unit(benchmark::kMillisecond)->MinTime(0.5)->MeasureProcessCPUTime()
 
 // Three channels, shared roughness unless the name says per-channel.
 PHOTOGONIO_BRDF_BENCH(lambert, R"({"model":"lambert","params":{"kd":[0.1,0.2,0.3]}})");

@@ -1,9 +1,13 @@
-// Benchmarks of the fit module: an abc fit with `auto` on 6 lights × 500 columns; the
-// recovery trials of docs/fit.md (ga, auto, nelder-mead from random starts); a ward fit with
-// Nelder–Mead on the samples that scripts/bench-fit-scipy hands to SciPy's Nelder–Mead.
-// Figures are counters: cost, evaluations, recovered seeds.
+// Benchmarks of the fit module: an abc fit with `auto` on 6 lights × 500 columns; one abc + m2
+// cost evaluation on its samples (vector kernels, and the scalar loops), which
+// scripts/bench-cost-numpy sets against NumPy; the recovery trials of docs/fit.md (ga, auto,
+// nelder-mead from random starts); a ward fit with Nelder–Mead on the samples that
+// scripts/bench-fit-scipy hands to SciPy's Nelder–Mead. Cost and fit times are process CPU
+// time; figures are counters: cost, evaluations, recovered seeds.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 
@@ -62,9 +66,13 @@ BENCHMARK(BM_AbcAuto_6Lights500Columns)->Unit(benchmark::kSecond)->Iterations(1)
 
 // The baseline of the fit above: one evaluation of the abc model and the m2 cost on the same
 // 3000 samples. The fit's time over (its evaluations × this) is the optimisers' own overhead.
+// Writes the samples to $PHOTOGONIO_BENCH_COST_SAMPLES (default
+// /tmp/photogonio_bench_cost_abc.csv), which scripts/bench-cost-numpy evaluates with NumPy.
 void BM_AbcM2CostEvaluation_6Lights500Columns(benchmark::State& state) {
   const auto truth = brdf::make_model(kRedPlastic);
   const auto table = red_plastic_6x500(*truth);
+  const char* env = std::getenv("PHOTOGONIO_BENCH_COST_SAMPLES");
+  measure::write_sample_table(table, env ? env : "/tmp/photogonio_bench_cost_abc.csv");
   std::vector<std::size_t> rows(table.size());
   for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = i;
   const fit::SampleSet samples = fit::make_sample_set(table, rows);
@@ -80,8 +88,45 @@ void BM_AbcM2CostEvaluation_6Lights500Columns(benchmark::State& state) {
     benchmark::DoNotOptimize(value = cost.value(f));
   }
   state.counters["samples"] = static_cast<double>(samples.size());
+  state.counters["cost"] = value;
 }
-BENCHMARK(BM_AbcM2CostEvaluation_6Lights500Columns)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AbcM2CostEvaluation_6Lights500Columns)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime();
+
+// The same with the model's scalar reference loop (Model::eval_scalar) and the m2 sum in order
+// with std::log1p: what one cost evaluation cost before the vector kernels.
+void BM_AbcM2CostEvaluation_6Lights500Columns_scalar(benchmark::State& state) {
+  const auto truth = brdf::make_model(kRedPlastic);
+  const auto table = red_plastic_6x500(*truth);
+  std::vector<std::size_t> rows(table.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = i;
+  const fit::SampleSet s = fit::make_sample_set(table, rows);
+  const Eigen::ArrayXXd g_measured = (s.f_measured.colwise() * s.cos_theta_i).log1p();
+  const double weight_sum = s.weight.sum();
+  auto model = truth->clone();
+  std::vector<double> p(truth->params().begin(), truth->params().end());
+  Eigen::ArrayXXd f(static_cast<Eigen::Index>(s.size()), 3);
+  double value = 0.0;
+  for (auto _ : state) {
+    p[6] *= 1.0 + 1e-12;
+    model->set_params(p);
+    model->eval_scalar(s.directions, f);
+    double total = 0.0;  // [PaperVII, Eq 9]
+    for (Eigen::Index c = 0; c < f.cols(); ++c) {
+      double acc = 0.0;
+      for (Eigen::Index k = 0; k < f.rows(); ++k) {
+        const double d = g_measured(k, c) - std::log1p(std::max(f(k, c) * s.cos_theta_i(k), -0.999999));
+        acc += s.weight(k) * d * d;
+      }
+      total += std::sqrt(acc / weight_sum);
+    }
+    benchmark::DoNotOptimize(value = total);
+  }
+  state.counters["samples"] = static_cast<double>(s.size());
+  state.counters["cost"] = value;
+}
+BENCHMARK(BM_AbcM2CostEvaluation_6Lights500Columns_scalar)
+    ->Unit(benchmark::kMicrosecond)
+    ->MeasureProcessCPUTime();
 
 // 20-seed recovery of noiseless samples (6 lights × columns); range(0): 0 abc, 1 ward,
 // 2 cook-torrance; range(1): 0 ga, 1 auto, 2 nelder-mead from random starts.
@@ -127,6 +172,6 @@ void BM_NelderMeadWard(benchmark::State& state) {
   state.counters["evaluations"] = static_cast<double>(r.optimization.evaluations);
   state.counters["time_s"] = r.time_s;
 }
-BENCHMARK(BM_NelderMeadWard)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_NelderMeadWard)->Unit(benchmark::kMillisecond)->Iterations(5)->MeasureProcessCPUTime();
 
 }  // namespace

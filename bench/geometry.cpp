@@ -1,6 +1,7 @@
 // Per-pixel geometry of a 6000×4000 image: the batch API streamed row by row,
 // single-threaded vs TBB, and the convenient per-pixel API as a baseline. Report the ratio of
-// the single-thread and TBB times from the same run; items/s is pixels/s.
+// the single-thread and TBB times from the same run; items/s is pixels/s. Wall and process CPU
+// time are both reported (per CPU: CPU time per pixel).
 #include <atomic>
 
 #include <benchmark/benchmark.h>
@@ -65,9 +66,21 @@ void BM_PerPixelApi_6000x400(benchmark::State& state) {
   state.SetItemsProcessed(n);
 }
 
-BENCHMARK(BM_Image6000x4000_SingleThread)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_Image6000x4000_Tbb)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
-BENCHMARK(BM_PerPixelApi_6000x400)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+BENCHMARK(BM_Image6000x4000_SingleThread)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_Image6000x4000_Tbb)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_PerPixelApi_6000x400)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
 }  // namespace
 

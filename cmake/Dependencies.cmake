@@ -8,6 +8,7 @@ find_package(TBB REQUIRED)
 set(NLopt_DIR /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx CACHE PATH "NLopt C++ package" FORCE)
 find_package(NLopt REQUIRED CONFIG)
 find_package(pagmo REQUIRED)
+find_package(hwy 1.0 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBRAW REQUIRED IMPORTED_TARGET libraw_r)
 

@@ -31,6 +31,16 @@ endfunction()
 function(photogonio_module name)
   cmake_parse_arguments(ARG "" "" "DEPS;LIBS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  # A module's simd/ folder holds its vector kernels (Highway, compiled once per instruction set
+  # and dispatched at run time): without the precompiled header (the kernels set the target
+  # per function), and without contraction into fused multiply-adds, so that a kernel rounds as
+  # the scalar loop it mirrors.
+  file(GLOB simd_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/simd/*.cpp)
+  if(simd_sources)
+    set_source_files_properties(${simd_sources} PROPERTIES SKIP_PRECOMPILE_HEADERS ON
+                                COMPILE_OPTIONS -ffp-contract=off)
+    list(APPEND sources ${simd_sources})
+  endif()
   set(target photogonio_${name})
   if(sources)
     add_library(${target} OBJECT ${sources})

@@ -3,7 +3,7 @@ photogonio_module(core LIBS Eigen3::Eigen nlohmann_json::nlohmann_json tomlplusp
 photogonio_module(colour DEPS core)
 photogonio_module(geometry DEPS core)
 photogonio_module(imaging DEPS core LIBS photogonio_opencv PkgConfig::LIBRAW)
-photogonio_module(brdf DEPS core colour)
+photogonio_module(brdf DEPS core colour LIBS hwy::hwy)
 photogonio_module(measure DEPS core colour geometry imaging brdf)
 photogonio_module(fit DEPS core brdf colour measure LIBS NLopt::nlopt_cxx Pagmo::pagmo)
 photogonio_module(gonio DEPS core colour measure brdf)
@@ -28,4 +28,4 @@ target_include_directories(photogonio PUBLIC
 # their headers.
 target_link_libraries(photogonio
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
-  PRIVATE TBB::tbb Threads::Threads NLopt::nlopt_cxx Pagmo::pagmo PkgConfig::LIBRAW photogonio_opencv)
+  PRIVATE TBB::tbb Threads::Threads NLopt::nlopt_cxx Pagmo::pagmo hwy::hwy PkgConfig::LIBRAW photogonio_opencv)

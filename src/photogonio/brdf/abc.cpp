@@ -9,6 +9,7 @@
 #include "photogonio/brdf/microfacet.h"
 #include "photogonio/brdf/models.h"
 #include "photogonio/brdf/sampling.h"
+#include "photogonio/brdf/simd/kernels.h"
 #include "photogonio/brdf/specs.h"
 #include "photogonio/core/units.h"
 
@@ -24,6 +25,25 @@ class Abc final : public Model {
   std::unique_ptr<Model> clone() const override { return std::make_unique<Abc>(*this); }
 
   void eval(const DirectionBatch& d, Eigen::Ref<Eigen::ArrayXXd> f) const override {
+    const std::size_t nc = channel_count();
+    std::vector<double> kd(nc), a(nc), b(nc), cc(nc), eta(nc);
+    for (std::size_t c = 0; c < nc; ++c) {
+      kd[c] = value(0, c) / kPi;
+      a[c] = value(1, c) / kPi;
+      b[c] = value(2, c);
+      cc[c] = value(3, c);
+      eta[c] = value(4, c);
+    }
+    const simd::AbcTables t{.shared_d = !specs_[2].per_channel && !specs_[3].per_channel,
+                            .shared_f = !specs_[4].per_channel,
+                            .kd = kd.data(),
+                            .a = a.data(),
+                            .b = b.data(),
+                            .c = cc.data(),
+                            .eta = eta.data()};
+    simd::abc(simd::pairs_of(d), t, simd::columns_of(f));
+  }
+  void eval_scalar(const DirectionBatch& d, Eigen::Ref<Eigen::ArrayXXd> f) const override {
     const std::size_t nc = channel_count();
     std::vector<double> kd(nc), a(nc), b(nc), cc(nc), eta(nc);
     for (std::size_t c = 0; c < nc; ++c) {

@@ -20,11 +20,10 @@ class BlinnPhong final : public Model {
   std::unique_ptr<Model> clone() const override { return std::make_unique<BlinnPhong>(*this); }
 
   void eval(const DirectionBatch& d, Eigen::Ref<Eigen::ArrayXXd> f) const override {
-    eval_phong_lobe(
-        d,
-        normalised_phong_terms(PhongCosine::half_vector, 8.0, channel_count(), !specs_[2].per_channel,
-                               [this](std::size_t i, std::size_t c) { return value(i, c); }),
-        f);
+    eval_phong_lobe(d, terms(), f);
+  }
+  void eval_scalar(const DirectionBatch& d, Eigen::Ref<Eigen::ArrayXXd> f) const override {
+    eval_phong_lobe_scalar(d, terms(), f);
   }
 
  protected:
@@ -37,6 +36,12 @@ class BlinnPhong final : public Model {
   double lobe_pdf(const Eigen::Vector3d& v, const Eigen::Vector3d& l) const override {
     const Eigen::Vector3d h = (l + v).normalized();
     return half_to_light_pdf(cosine_power_pdf({0, 0, 1}, mean_value(2), h), v, h);
+  }
+
+ private:
+  PhongLobeTerms terms() const {
+    return normalised_phong_terms(PhongCosine::half_vector, 8.0, channel_count(), !specs_[2].per_channel,
+                                  [this](std::size_t i, std::size_t c) { return value(i, c); });
   }
 };
 

@@ -9,6 +9,7 @@
 #include "photogonio/brdf/microfacet.h"
 #include "photogonio/brdf/models.h"
 #include "photogonio/brdf/sampling.h"
+#include "photogonio/brdf/simd/kernels.h"
 #include "photogonio/brdf/specs.h"
 #include "photogonio/core/error.h"
 #include "photogonio/core/units.h"
@@ -48,6 +49,27 @@ class CookTorrance final : public Model {
   }
 
   void eval(const DirectionBatch& d, Eigen::Ref<Eigen::ArrayXXd> f) const override {
+    const std::size_t nc = channel_count();
+    std::vector<double> kd(nc), ks(nc), inv_m2(nc), eta(nc, 0.0);
+    for (std::size_t c = 0; c < nc; ++c) {
+      ks[c] = value(static_cast<std::size_t>(k_.ks), c);
+      kd[c] = (k_.kd >= 0 ? value(static_cast<std::size_t>(k_.kd), c) : 1.0 - ks[c]) / kPi;
+      const double m = value(static_cast<std::size_t>(k_.m), c);
+      inv_m2[c] = 1.0 / (m * m);
+      if (k_.eta >= 0) eta[c] = value(static_cast<std::size_t>(k_.eta), c);
+      ks[c] /= kPi;
+    }
+    const simd::CookTorranceTables t{
+        .shared_d = !specs_[static_cast<std::size_t>(k_.m)].per_channel,
+        .fresnel = k_.eta >= 0,
+        .shared_f = k_.eta < 0 || !specs_[static_cast<std::size_t>(k_.eta)].per_channel,
+        .kd = kd.data(),
+        .ks = ks.data(),
+        .inv_m2 = inv_m2.data(),
+        .eta = eta.data()};
+    simd::cook_torrance(simd::pairs_of(d), t, simd::columns_of(f));
+  }
+  void eval_scalar(const DirectionBatch& d, Eigen::Ref<Eigen::ArrayXXd> f) const override {
     const std::size_t nc = channel_count();
     std::vector<double> kd(nc), ks(nc), inv_m2(nc), eta(nc, 0.0);
     for (std::size_t c = 0; c < nc; ++c) {

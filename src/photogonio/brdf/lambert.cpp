@@ -1,6 +1,9 @@
 // Lambert: f = kd/π [Sole2019, Eq 2.10].
+#include <vector>
+
 #include "photogonio/brdf/description.h"
 #include "photogonio/brdf/models.h"
+#include "photogonio/brdf/simd/kernels.h"
 #include "photogonio/core/units.h"
 
 namespace photogonio::brdf::detail {
@@ -22,6 +25,11 @@ class Lambert final : public Model {
   }
 
   void eval(const DirectionBatch& d, Eigen::Ref<Eigen::ArrayXXd> f) const override {
+    std::vector<double> kd_pi(static_cast<std::size_t>(f.cols()));
+    for (std::size_t c = 0; c < kd_pi.size(); ++c) kd_pi[c] = value(0, c) / kPi;
+    simd::lambert(simd::pairs_of(d), kd_pi.data(), simd::columns_of(f));
+  }
+  void eval_scalar(const DirectionBatch& d, Eigen::Ref<Eigen::ArrayXXd> f) const override {
     const auto n = static_cast<Eigen::Index>(d.size());
     for (Eigen::Index c = 0; c < f.cols(); ++c) {
       const double kd_pi = value(0, static_cast<std::size_t>(c)) / kPi;

@@ -72,6 +72,12 @@ class Model {
   // to (dirs.size(), channel_count()). Directions below the surface (l_z <= 0 or v_z <= 0)
   // give 0.
   virtual void eval(const DirectionBatch& dirs, Eigen::Ref<Eigen::ArrayXXd> f_out) const = 0;
+  // The same f_r from the scalar loop over the pairs: the reference that the vector kernels of
+  // eval (brdf/simd/, dispatched to the CPU's instruction set) are tested against. Models
+  // without a vector kernel have one path (eval).
+  virtual void eval_scalar(const DirectionBatch& dirs, Eigen::Ref<Eigen::ArrayXXd> f_out) const {
+    eval(dirs, f_out);
+  }
   // One direction pair, all channels (convenience; slower than eval).
   Eigen::ArrayXd eval_one(const Eigen::Vector3d& l, const Eigen::Vector3d& v) const;
 

@@ -19,10 +19,10 @@ class ModifiedPhong final : public Model {
   std::unique_ptr<Model> clone() const override { return std::make_unique<ModifiedPhong>(*this); }
 
   void eval(const DirectionBatch& d, Eigen::Ref<Eigen::ArrayXXd> f) const override {
-    eval_phong_lobe(d,
-                    normalised_phong_terms(PhongCosine::mirror, 2.0, channel_count(), !specs_[2].per_channel,
-                                           [this](std::size_t i, std::size_t c) { return value(i, c); }),
-                    f);
+    eval_phong_lobe(d, terms(), f);
+  }
+  void eval_scalar(const DirectionBatch& d, Eigen::Ref<Eigen::ArrayXXd> f) const override {
+    eval_phong_lobe_scalar(d, terms(), f);
   }
 
  protected:
@@ -32,6 +32,12 @@ class ModifiedPhong final : public Model {
   }
   double lobe_pdf(const Eigen::Vector3d& v, const Eigen::Vector3d& l) const override {
     return cosine_power_pdf({-v.x(), -v.y(), v.z()}, mean_value(2), l);
+  }
+
+ private:
+  PhongLobeTerms terms() const {
+    return normalised_phong_terms(PhongCosine::mirror, 2.0, channel_count(), !specs_[2].per_channel,
+                                  [this](std::size_t i, std::size_t c) { return value(i, c); });
   }
 };
 

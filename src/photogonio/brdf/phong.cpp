@@ -35,22 +35,10 @@ class PhongSignal final : public Model {
   bool reciprocal_by_construction() const override { return false; }
 
   void eval(const DirectionBatch& d, Eigen::Ref<Eigen::ArrayXXd> f) const override {
-    const std::size_t nc = channel_count();
-    const bool has_ka = specs_.size() > 3;
-    PhongLobeTerms t{.cosine = PhongCosine::mirror,
-                     .form = PhongLobeForm::camera_signal,
-                     .kd = std::vector<double>(nc),
-                     .ks = std::vector<double>(nc),
-                     .n = std::vector<double>(nc),
-                     .ka = std::vector<double>(nc, 0.0),
-                     .shared_n = !specs_[2].per_channel};
-    for (std::size_t c = 0; c < nc; ++c) {
-      t.kd[c] = value(0, c) * body_[c] / kPi;
-      t.ks[c] = value(1, c) / kPi;
-      t.n[c] = value(2, c);
-      if (has_ka) t.ka[c] = value(3, c) * body_[c] / kPi;
-    }
-    eval_phong_lobe(d, t, f);
+    eval_phong_lobe(d, terms(), f);
+  }
+  void eval_scalar(const DirectionBatch& d, Eigen::Ref<Eigen::ArrayXXd> f) const override {
+    eval_phong_lobe_scalar(d, terms(), f);
   }
 
  protected:
@@ -68,6 +56,25 @@ class PhongSignal final : public Model {
   }
 
  private:
+  PhongLobeTerms terms() const {
+    const std::size_t nc = channel_count();
+    const bool has_ka = specs_.size() > 3;
+    PhongLobeTerms t{.cosine = PhongCosine::mirror,
+                     .form = PhongLobeForm::camera_signal,
+                     .kd = std::vector<double>(nc),
+                     .ks = std::vector<double>(nc),
+                     .n = std::vector<double>(nc),
+                     .ka = std::vector<double>(nc, 0.0),
+                     .shared_n = !specs_[2].per_channel};
+    for (std::size_t c = 0; c < nc; ++c) {
+      t.kd[c] = value(0, c) * body_[c] / kPi;
+      t.ks[c] = value(1, c) / kPi;
+      t.n[c] = value(2, c);
+      if (has_ka) t.ka[c] = value(3, c) * body_[c] / kPi;
+    }
+    return t;
+  }
+
   PhongForm form_;
   std::vector<double> body_;  // fixed body colour per channel [PaperIV, Eq 9], 1 otherwise
 };

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "photogonio/brdf/lobe_math.h"
+#include "photogonio/brdf/simd/kernels.h"
 
 namespace photogonio::brdf::detail {
 namespace {
@@ -45,6 +46,17 @@ void eval_rows(const DirectionBatch& d, const PhongLobeTerms& t, Eigen::Ref<Eige
 }  // namespace
 
 void eval_phong_lobe(const DirectionBatch& d, const PhongLobeTerms& t, Eigen::Ref<Eigen::ArrayXXd> f) {
+  const simd::PhongLobeTables tables{.half_vector = t.cosine == PhongCosine::half_vector,
+                                     .camera_signal = t.form == PhongLobeForm::camera_signal,
+                                     .shared_n = t.shared_n,
+                                     .kd = t.kd.data(),
+                                     .ks = t.ks.data(),
+                                     .n = t.n.data(),
+                                     .ka = t.ka.data()};
+  simd::phong_lobe(simd::pairs_of(d), tables, simd::columns_of(f));
+}
+
+void eval_phong_lobe_scalar(const DirectionBatch& d, const PhongLobeTerms& t, Eigen::Ref<Eigen::ArrayXXd> f) {
   const bool mirror = t.cosine == PhongCosine::mirror;
   if (t.form == PhongLobeForm::camera_signal) {
     if (mirror)

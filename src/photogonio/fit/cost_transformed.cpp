@@ -7,16 +7,21 @@
 #include <cmath>
 
 #include "photogonio/fit/costs.h"
+#include "photogonio/fit/simd/cost_kernels.h"
 
 namespace photogonio::fit::detail {
 namespace {
 
 using Transform = double (*)(double f_cos);
+// One channel's Σ_k w_k (g_measured_k − g(f_k cos_k))² in one vector pass (cost_kernels.h), or
+// none (the scalar loop).
+using ChannelSum = double (*)(const double* g_measured, const double* f, const double* cos_theta_i,
+                              const double* weight, std::size_t n);
 
 class TransformedCost final : public CostFunction {
  public:
-  TransformedCost(const SampleSet& s, double weight_sum, Transform g)
-      : s_(&s), weight_sum_(weight_sum), g_(g) {
+  TransformedCost(const SampleSet& s, double weight_sum, Transform g, ChannelSum channel_sum)
+      : s_(&s), weight_sum_(weight_sum), g_(g), channel_sum_(channel_sum) {
     g_measured_.resize(s.f_measured.rows(), s.f_measured.cols());
     for (Eigen::Index c = 0; c < g_measured_.cols(); ++c)
       for (Eigen::Index k = 0; k < g_measured_.rows(); ++k)
@@ -26,6 +31,13 @@ class TransformedCost final : public CostFunction {
     const SampleSet& s = *s_;
     const Eigen::Index n = s.f_measured.rows(), nc = s.f_measured.cols();
     double total = 0.0;
+    if (channel_sum_ != nullptr) {
+      for (Eigen::Index c = 0; c < nc; ++c)
+        total += std::sqrt(channel_sum_(&g_measured_(0, c), &fe(0, c), s.cos_theta_i.data(), s.weight.data(),
+                                        static_cast<std::size_t>(n)) /
+                           weight_sum_);
+      return total;
+    }
     for (Eigen::Index c = 0; c < nc; ++c) {
       double acc = 0.0;
       for (Eigen::Index k = 0; k < n; ++k) {
@@ -50,12 +62,16 @@ class TransformedCost final : public CostFunction {
   const SampleSet* s_;
   double weight_sum_;
   Transform g_;
+  ChannelSum channel_sum_;
   Eigen::ArrayXXd g_measured_;
 };
 
-CostInfo transformed_cost(CostKind kind, std::string definition, Transform g) {
-  return {.kind = kind, .definition = std::move(definition), .factory = [g](const SampleSet& s, double w) {
-            return std::make_unique<TransformedCost>(s, w, g);
+CostInfo transformed_cost(CostKind kind, std::string definition, Transform g,
+                          ChannelSum channel_sum = nullptr) {
+  return {.kind = kind,
+          .definition = std::move(definition),
+          .factory = [g, channel_sum](const SampleSet& s, double w) {
+            return std::make_unique<TransformedCost>(s, w, g, channel_sum);
           }};
 }
 
@@ -71,7 +87,7 @@ CostInfo m2_cost() {
       CostKind::m2,
       "sum_c sqrt(mean_p [ln(1 + f_m cos i) - ln(1 + f_e cos i)]^2) (Paper VII Eq 9; Low et al. "
       "2012)",
-      [](double x) { return std::log1p(std::max(x, -0.999999)); });
+      [](double x) { return std::log1p(std::max(x, -0.999999)); }, simd::m2_weighted_sum);
 }
 
 CostInfo cbrt_cost() {

@@ -1,0 +1,13 @@
+#pragma once
+// Vector kernels of the costs (Highway, dispatched at run time like brdf/simd/kernels.h).
+#include <cstddef>
+
+namespace photogonio::fit::simd {
+
+// One channel's sum of the m2 cost [PaperVII, Eq 9]:
+//   Σ_k w_k (g_k − ln(1 + max(f_k cos_k, −0.999999)))²,  k < n,
+// with g_k = ln(1 + f_m cos) of the measured values, in one pass over the model's values f.
+double m2_weighted_sum(const double* g_measured, const double* f, const double* cos_theta_i,
+                       const double* weight, std::size_t n);
+
+}  // namespace photogonio::fit::simd
