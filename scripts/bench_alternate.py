@@ -53,7 +53,9 @@ def fmt(seconds):
         return f'{seconds:.3f} s'
     if seconds >= 1e-3:
         return f'{seconds * 1e3:.3f} ms'
-    return f'{seconds * 1e6:.1f} us'
+    if seconds >= 1e-6:
+        return f'{seconds * 1e6:.1f} us'
+    return f'{seconds * 1e9:.1f} ns'
 
 
 def report(name, ours, theirs, theirs_name='numpy'):

@@ -1,5 +1,7 @@
 // Which instruction set the model kernels run: the targets compiled and supported, and forcing
 // one (tests run every kernel on each).
+#include <algorithm>
+
 #include "photogonio/brdf/simd/kernels.h"
 
 #undef HWY_TARGET_INCLUDE
@@ -20,8 +22,12 @@ namespace photogonio::brdf::simd {
 HWY_EXPORT(target_of_this_kernel);
 
 std::vector<std::int64_t> available_targets() {
+  // Lowest bit first: the best target first on x86. The baseline build's own target (EMU128 for
+  // SSE2) runs on every CPU, though Highway leaves it out once a better one is supported.
   std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
-  return targets;  // lowest bit first: the best target first on x86
+  if (std::find(targets.begin(), targets.end(), HWY_STATIC_TARGET) == targets.end())
+    targets.push_back(HWY_STATIC_TARGET);
+  return targets;
 }
 
 std::string target_name(std::int64_t target) { return hwy::TargetName(target); }

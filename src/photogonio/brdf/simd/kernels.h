@@ -86,9 +86,9 @@ struct AbcTables {
 };
 void abc(const PairArrays& p, const AbcTables& t, const ChannelColumns& out);
 
-// The instruction sets the kernels are compiled for and this CPU runs (best first), their
-// names ("AVX3" = AVX-512, "AVX2", "SSE4", "SSSE3", "EMU128" = portable), and the one the
-// kernels dispatch to now.
+// The instruction sets the kernels are compiled for and this CPU runs (best first; the
+// baseline's portable EMU128 last), their names ("AVX3" = AVX-512, "AVX2", "SSE4", "SSSE3",
+// "EMU128"), and the one the kernels dispatch to now.
 std::vector<std::int64_t> available_targets();
 std::string target_name(std::int64_t target);
 std::string active_target();
