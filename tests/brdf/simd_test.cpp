@@ -142,5 +142,36 @@ TEST_F(SimdKernels, BatchesShorterThanOneVector) {
   }
 }
 
+// More channels than the scalar loops keep on the stack (ward's scalar loop then takes its
+// general path): 20 channels, per-channel lobes.
+TEST_F(SimdKernels, TwentyChannels) {
+  nlohmann::json ward = {{"model", "ward"}, {"channels", nlohmann::json::array()}};
+  nlohmann::json abc = {{"model", "abc"}, {"channels", nlohmann::json::array()}};
+  std::vector<double> kd, ks, alpha, a, b, c, eta;
+  for (int k = 0; k < 20; ++k) {
+    ward["channels"].push_back("c" + std::to_string(k));
+    abc["channels"].push_back("c" + std::to_string(k));
+    kd.push_back(0.01 * k);
+    ks.push_back(0.05 + 0.01 * k);
+    alpha.push_back(0.02 + 0.04 * k);
+    a.push_back(1.0 + k);
+    b.push_back(11.0 * (1 + k * k));
+    c.push_back(0.1 + 0.12 * k);
+    eta.push_back(1.05 + 0.2 * k);
+  }
+  ward["params"] = {{"kd", kd}, {"ks", ks}, {"alpha", alpha}};
+  abc["params"] = {{"kd", kd}, {"A", a}, {"B", b}, {"C", c}, {"eta", eta}};
+  const DirectionBatch d = random_pairs(301, 13);
+  for (const auto t : simd::available_targets()) {
+    simd::force_target(t);
+    for (const auto* json : {&ward, &abc}) {
+      const auto m = make_model(*json, "test");
+      std::string where;
+      EXPECT_LE(worst_scaled_difference(*m, d, where), 1.0)
+          << simd::target_name(t) << " " << m->name() << " at " << where;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace photogonio::brdf::test
