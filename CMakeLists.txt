@@ -18,6 +18,7 @@ option(PHOTOGONIO_BUILD_BENCH "Build the benchmarks (make bench turns them on)" 
 include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
 include(cmake/Modules.cmake)
+include(cmake/Python.cmake)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports -Wrestrict on ordinary std::string concatenation (GCC bug 105329). With
@@ -48,6 +49,9 @@ if(PHOTOGONIO_BUILD_TESTS)
 endif()
 if(PHOTOGONIO_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(PHOTOGONIO_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 include(cmake/Install.cmake)

@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "photogonio/brdf/checks.h"
 #include "photogonio/brdf/directions_csv.h"
+#include "photogonio/brdf/model_list.h"
 #include "photogonio/brdf/registry.h"
 #include "photogonio/core/csv.h"
 #include "photogonio/core/error.h"
@@ -19,38 +20,13 @@ namespace fs = std::filesystem;
 using namespace photogonio;
 namespace cli = photogonio::cli;
 
-// A default instance of every registered model (merl needs a file: described, not built).
-nlohmann::json model_list_json() {
-  nlohmann::json list = nlohmann::json::array();
-  for (const auto& info : brdf::registered_models()) {
-    nlohmann::json m{{"name", info.name}, {"summary", info.summary}, {"params", nlohmann::json::array()}};
-    if (info.name != "merl") {
-      nlohmann::json d{{"model", info.name}};
-      if (info.name == "phong-colour") d["body_colour"] = {1.0, 1.0, 1.0};
-      const auto model = brdf::make_model(d, info.name);
-      for (const auto& s : model->param_specs())
-        m["params"].push_back({{"name", s.name},
-                               {"meaning", s.meaning},
-                               {"unit", s.unit},
-                               {"lower", s.lower},
-                               {"upper", s.upper},
-                               {"default", s.default_value},
-                               {"scale", brdf::param_scale_name(s.scale)},
-                               {"per_channel_by_default", s.per_channel}});
-      m["reciprocal_by_construction"] = model->reciprocal_by_construction();
-    }
-    list.push_back(m);
-  }
-  return list;
-}
-
 const photogonio::cli::CommandSpec brdf_list_command{
     "brdf list", "the reflectance models with their parameters and bounds",
     [](photogonio::cli::Command& cmd) {
       auto o = std::make_shared<cli::CommonOptions>();
       cli::add_json_option(cmd, *o);
       cmd.callback([o] {
-        const auto list = model_list_json();
+        const auto list = brdf::model_list_json();
         if (o->json) {
           std::cout << list.dump(2) << "\n";
           return;

@@ -1,0 +1,52 @@
+# The Python module `import photogonio` (docs/python.md): the package python/photogonio/ and its
+# extension photogonio._core, bindings of the library (python/src/, one file per area). In the
+# build tree the package is build/python/photogonio/ (PYTHONPATH=build/python).
+set(PHOTOGONIO_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/photogonio)
+
+file(GLOB binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# NO_EXTRAS: no link-time optimisation (the library it links is not built for it) and no strip.
+pybind11_add_module(photogonio_python MODULE NO_EXTRAS ${binding_sources})
+set_target_properties(photogonio_python PROPERTIES
+  OUTPUT_NAME _core
+  LIBRARY_OUTPUT_DIRECTORY ${PHOTOGONIO_PYTHON_PACKAGE_DIR})
+target_link_libraries(photogonio_python PRIVATE photogonio)
+
+# The package's Python files, copied beside the extension.
+file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/photogonio/*.py)
+set(copied_files "")
+foreach(f IN LISTS package_files)
+  get_filename_component(name ${f} NAME)
+  add_custom_command(OUTPUT ${PHOTOGONIO_PYTHON_PACKAGE_DIR}/${name}
+                     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${f} ${PHOTOGONIO_PYTHON_PACKAGE_DIR}/${name}
+                     DEPENDS ${f})
+  list(APPEND copied_files ${PHOTOGONIO_PYTHON_PACKAGE_DIR}/${name})
+endforeach()
+add_custom_target(photogonio_python_package ALL DEPENDS ${copied_files})
+add_dependencies(photogonio_python photogonio_python_package)
+
+install(TARGETS photogonio_python LIBRARY DESTINATION ${PHOTOGONIO_PYTHON_INSTALL_DIR}/photogonio)
+install(FILES ${package_files} DESTINATION ${PHOTOGONIO_PYTHON_INSTALL_DIR}/photogonio)
+
+# The Python tests (python/tests/test_<area>.py), one ctest `python_<area>` per file, run by
+# Debian's pytest against the build tree's package, each well under 2 s of CPU (label fast). Exit code 5 of pytest (no test collected)
+# and the skip code of a file whose requirement is missing count as skipped.
+if(PHOTOGONIO_BUILD_TESTS)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE no_pytest
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(no_pytest)
+    message(STATUS "photogonio: the Python tests are not registered: pytest is missing (python3-pytest)")
+  else()
+    file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+    foreach(t IN LISTS python_tests)
+      get_filename_component(stem ${t} NAME_WE)
+      string(REGEX REPLACE "^test_" "" area ${stem})
+      add_test(NAME python_${area}
+               COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t})
+      set_tests_properties(python_${area} PROPERTIES
+        LABELS fast
+        TIMEOUT 900
+        SKIP_RETURN_CODE 5
+        ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PHOTOGONIO_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+    endforeach()
+  endif()
+endif()
