@@ -28,8 +28,9 @@ install(TARGETS photogonio_python LIBRARY DESTINATION ${PHOTOGONIO_PYTHON_INSTAL
 install(FILES ${package_files} DESTINATION ${PHOTOGONIO_PYTHON_INSTALL_DIR}/photogonio)
 
 # The Python tests (python/tests/test_<area>.py), one ctest `python_<area>` per file, run by
-# Debian's pytest against the build tree's package, each well under 2 s of CPU (label fast). Exit code 5 of pytest (no test collected)
-# and the skip code of a file whose requirement is missing count as skipped.
+# Debian's pytest against the build tree's package, each well under 2 s of CPU (label fast).
+# pytest's exit code 5 (no test collected) counts as skipped; a test whose optional requirement
+# (pandas) is missing skips itself inside pytest.
 if(PHOTOGONIO_BUILD_TESTS)
   execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE no_pytest
                   OUTPUT_QUIET ERROR_QUIET)

@@ -1,5 +1,6 @@
 // photogonio.Model and photogonio.models(): the library's reflectance models (docs/brdf.md),
 // built from their JSON description and evaluated on NumPy arrays of directions.
+#include <algorithm>
 #include <memory>
 
 #include <pybind11/stl.h>
@@ -43,18 +44,26 @@ py::array_t<double, py::array::f_style> eval_model(const Model& model, const py:
   double* op = out.mutable_data();
   {
     py::gil_scoped_release release;
+    // Blocks of rows through one small batch: no allocation of the size of the input (whose
+    // first touch costs more than the evaluation), and the batch stays in cache.
+    constexpr py::ssize_t kBlock = 16384;
     brdf::DirectionBatch dirs;
-    dirs.resize(static_cast<std::size_t>(n));
-    for (py::ssize_t i = 0; i < n; ++i) {
-      dirs.lx[i] = lp[3 * i];
-      dirs.ly[i] = lp[3 * i + 1];
-      dirs.lz[i] = lp[3 * i + 2];
-      dirs.vx[i] = vp[3 * i];
-      dirs.vy[i] = vp[3 * i + 1];
-      dirs.vz[i] = vp[3 * i + 2];
-    }
     Eigen::Map<Eigen::ArrayXXd> f(op, n, channels);
-    model.eval(dirs, f);
+    for (py::ssize_t first = 0; first < n; first += kBlock) {
+      const py::ssize_t rows = std::min(kBlock, n - first);
+      dirs.resize(static_cast<std::size_t>(rows));
+      for (py::ssize_t i = 0; i < rows; ++i) {
+        const double* li = lp + 3 * (first + i);
+        const double* vi = vp + 3 * (first + i);
+        dirs.lx[i] = li[0];
+        dirs.ly[i] = li[1];
+        dirs.lz[i] = li[2];
+        dirs.vx[i] = vi[0];
+        dirs.vy[i] = vi[1];
+        dirs.vz[i] = vi[2];
+      }
+      model.eval(dirs, f.middleRows(first, rows));
+    }
   }
   return out;
 }

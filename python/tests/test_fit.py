@@ -51,3 +51,26 @@ def test_fit_refuses_an_unknown_cost(fitted):
     _, table, _ = fitted
     with pytest.raises(pg.InputError, match="no-such-cost"):
         pg.fit(table, "ward", cost="no-such-cost")
+
+
+def test_fit_releases_the_gil(fitted):
+    # While a fit runs in another thread, this thread keeps running Python. With the GIL held
+    # from the call to its end, no tick could be counted between `started` and `done`.
+    import threading
+
+    _, table, _ = fitted
+    started, done = threading.Event(), threading.Event()
+
+    def work():
+        started.set()
+        pg.fit(table, "ward", optimizer="nelder-mead", seed=2)
+        done.set()
+
+    worker = threading.Thread(target=work)
+    ticks = 0
+    worker.start()
+    started.wait()
+    while not done.is_set():
+        ticks += 1
+    worker.join()
+    assert ticks > 1000
