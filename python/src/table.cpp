@@ -170,7 +170,7 @@ Raises InputError naming the table's bad row and field, or a failed write.)")
             }
             PHOTOGONIO_SAMPLE_TRAILING_COLUMNS(PHOTOGONIO_COLUMN_FRAME)
 #undef PHOTOGONIO_COLUMN_FRAME
-            return pandas.attr("DataFrame")(data);
+            return pandas.attr("DataFrame")(data, py::arg("copy") = true);
           },
           "The table as a pandas DataFrame with the CSV's column names (a copy). Needs pandas.");
 
