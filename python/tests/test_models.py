@@ -74,3 +74,15 @@ def test_eval_refuses_arrays_of_the_wrong_shape():
         m.eval(np.zeros((4, 2)), np.zeros((4, 2)))
     with pytest.raises(ValueError, match="same number of rows"):
         m.eval(np.zeros((4, 3)), np.zeros((5, 3)))
+
+
+def test_eval_takes_any_array_like_of_directions():
+    m = pg.Model.from_json({"model": "ward", "channels": ["r"], "params": {"kd": [0.3], "ks": [0.05], "alpha": 0.2}})
+    l, v = numpy_brdf.random_directions(1000, seed=5)
+    expected = numpy_brdf.ward(l, v, [0.3], [0.05], 0.2)
+    # Every other row (a strided view), float32 and nested lists are converted.
+    np.testing.assert_allclose(m.eval(l[::2], v[::2]), expected[::2], rtol=1e-12)
+    np.testing.assert_allclose(m.eval(l.astype(np.float32), v.astype(np.float32)),
+                               numpy_brdf.ward(l.astype(np.float32).astype(float), v.astype(np.float32).astype(float), [0.3], [0.05], 0.2), rtol=1e-12)
+    np.testing.assert_allclose(m.eval(l[:3].tolist(), v[:3].tolist()), expected[:3], rtol=1e-12)
+    assert m.eval(np.zeros((0, 3)), np.zeros((0, 3))).shape == (0, 1)
