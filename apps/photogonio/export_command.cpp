@@ -1,6 +1,9 @@
 // `photogonio export mitsuba MODEL_OR_FIT.json --out scene.xml`: a Mitsuba 3 scene of a model's
 // material (its Mitsuba stand-in, with the stand-in's error); `photogonio export merl` is the
-// same command as `photogonio merl export`.
+// same command as `photogonio merl export`; `photogonio export alta IN --out F` writes ALTA's
+// text data format of a SampleTable or a tabulated model; `photogonio export brdf-explorer
+// MODEL.json --out F.brdf` the model as a Disney BRDF Explorer shader.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -15,6 +18,9 @@
 #include "photogonio/core/error.h"
 #include "photogonio/core/output.h"
 #include "photogonio/core/provenance.h"
+#include "photogonio/measure/alta_export.h"
+#include "photogonio/measure/sample_table.h"
+#include "photogonio/render/brdf_explorer_export.h"
 #include "photogonio/render/display_colour.h"
 #include "photogonio/render/image_output.h"
 #include "photogonio/render/mitsuba_export.h"
@@ -173,10 +179,97 @@ const photogonio::cli::CommandSpec export_mitsuba_command{
       cmd.callback([a] { run(*a); });
     }};
 
+struct AltaArgs {
+  cli::CommonOptions common;
+  std::string input;
+  std::string param_in = "rusin";
+  std::vector<double> grid{32, 32, 64};
+};
+
+void run_alta(const AltaArgs& a) {
+  const fs::path in = a.input, out = a.common.out;
+  check_output_path(out, {a.common.force, {in}});
+  const auto param_in = parse_enum<measure::AltaParamIn>(a.param_in, "--param-in");
+  std::string text;
+  std::string what;
+  if (in.extension() == ".csv") {
+    const auto table = measure::read_sample_table(in);
+    text = measure::alta_from_table(table, param_in, in.string());
+    what = std::to_string(table.size()) + " samples";
+  } else {
+    if (a.grid.size() != 3)
+      throw InputError("--grid", 0, "", "three counts n_theta_h,n_theta_d,n_phi_d expected");
+    const auto model = brdf::load_model(in.string());
+    for (double g : a.grid)
+      if (!(g >= 1.0 && g <= 4096.0 && g == std::floor(g)))
+        throw InputError("--grid", 0, "", "every count must be a whole number from 1 to 4096");
+    const measure::AltaGrid grid{static_cast<int>(a.grid[0]), static_cast<int>(a.grid[1]),
+                                 static_cast<int>(a.grid[2])};
+    text = measure::alta_from_model(*model, param_in, grid, in.string() + " (" + model->name() + ")");
+    what = model->name() + " on a " + std::to_string(grid.theta_h) + " x " + std::to_string(grid.theta_d) +
+           " x " + std::to_string(grid.phi_d) + " grid";
+  }
+  write_text_atomic(out, text);
+  if (a.common.json)
+    std::cout << nlohmann::json{{"alta", out.string()}, {"param_in", a.param_in}, {"content", what}}.dump(2)
+              << "\n";
+  else if (!a.common.quiet)
+    std::cout << "wrote " << out.string() << " (" << what << ")\n";
+}
+
+const photogonio::cli::CommandSpec export_alta_command{
+    "export alta", "write ALTA's text data format of a SampleTable or of a model tabulated on a grid",
+    [](photogonio::cli::Command& cmd) {
+      auto a = std::make_shared<AltaArgs>();
+      cmd.add_option("input", a->input, "samples.csv, MODEL.json or a FIT JSON (its model)").required();
+      cli::add_out_option(cmd, a->common, "the ALTA data file (text)");
+      cmd.add_option("--param-in", a->param_in, "rusin (RUSIN_TH_TD_PD) | cartesian (CARTESIAN: l, v)")
+          .capture_default_str();
+      cmd.add_option("--grid", a->grid, "a model's grid: n_theta_h,n_theta_d,n_phi_d cell centres")
+          .delimiter(',')
+          .capture_default_str();
+      cli::add_force_option(cmd, a->common);
+      cli::add_quiet_option(cmd, a->common);
+      cli::add_json_option(cmd, a->common);
+      cmd.callback([a] { run_alta(*a); });
+    }};
+
+struct BrdfExplorerArgs {
+  cli::CommonOptions common;
+  std::string model;
+};
+
+void run_brdf_explorer(const BrdfExplorerArgs& a) {
+  const fs::path out = a.common.out;
+  if (out.extension() != ".brdf")
+    throw InputError(out.string(), 0, "--out", "the BRDF Explorer file's --out must end in .brdf");
+  check_output_path(out, {a.common.force, {a.model}});
+  const auto model = brdf::load_model(a.model);
+  write_text_atomic(out, render::brdf_explorer_file(*model, a.model));
+  if (a.common.json)
+    std::cout << nlohmann::json{{"brdf", out.string()}, {"model", model->name()}}.dump(2) << "\n";
+  else if (!a.common.quiet)
+    std::cout << "wrote " << out.string() << " (" << model->name() << ")\n";
+}
+
+const photogonio::cli::CommandSpec export_brdf_explorer_command{
+    "export brdf-explorer", "write a model as a Disney BRDF Explorer .brdf file (parameters and GLSL shader)",
+    [](photogonio::cli::Command& cmd) {
+      auto a = std::make_shared<BrdfExplorerArgs>();
+      cmd.add_option("model", a->model, "MODEL.json or a FIT JSON (its model)").required();
+      cli::add_out_option(cmd, a->common, "F.brdf");
+      cli::add_force_option(cmd, a->common);
+      cli::add_quiet_option(cmd, a->common);
+      cli::add_json_option(cmd, a->common);
+      cmd.callback([a] { run_brdf_explorer(*a); });
+    }};
+
 }  // namespace
 
 void photogonio::cli::register_export(Registry& r) {
   r.add(export_mitsuba_command);
+  r.add(export_alta_command);
+  r.add(export_brdf_explorer_command);
   // The MERL export under the export group: the same options and behaviour as `merl export`
   // (looked up when the tree is built, after every command is registered).
   r.add({"export merl", "tabulate a 3-channel model into a MERL .binary table (= merl export)",
