@@ -26,6 +26,7 @@ endif()
 include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
 include(cmake/Modules.cmake)
+include(cmake/Python.cmake)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports -Wrestrict on ordinary std::string concatenation (GCC bug 105329). With
@@ -56,6 +57,9 @@ if(PHOTOGONIO_BUILD_TESTS)
 endif()
 if(PHOTOGONIO_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(PHOTOGONIO_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 include(cmake/Install.cmake)

@@ -33,12 +33,13 @@ function(photogonio_module name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   # A module's simd/ folder holds its vector kernels (Highway, compiled once per instruction set
   # and dispatched at run time): without the precompiled header (the kernels set the target
-  # per function), and without contraction into fused multiply-adds, so that a kernel rounds as
-  # the scalar loop it mirrors.
+  # per function), outside the unity batches (each kernel re-includes itself once per target
+  # through hwy/foreach_target.h), and without contraction into fused multiply-adds, so that a
+  # kernel rounds as the scalar loop it mirrors.
   file(GLOB simd_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/simd/*.cpp)
   if(simd_sources)
     set_source_files_properties(${simd_sources} PROPERTIES SKIP_PRECOMPILE_HEADERS ON
-                                COMPILE_OPTIONS -ffp-contract=off)
+                                SKIP_UNITY_BUILD_INCLUSION ON COMPILE_OPTIONS -ffp-contract=off)
     list(APPEND sources ${simd_sources})
   endif()
   set(target photogonio_${name})
