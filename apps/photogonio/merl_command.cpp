@@ -18,14 +18,14 @@ namespace fs = std::filesystem;
 using namespace photogonio;
 namespace cli = photogonio::cli;
 
-struct ExportArgs {
+struct MerlExportArgs {
   cli::CommonOptions common;
   std::string model;
 };
 
 const photogonio::cli::CommandSpec merl_export_command{
     "merl export", "tabulate a 3-channel model into a MERL .binary table", [](photogonio::cli::Command& cmd) {
-      auto a = std::make_shared<ExportArgs>();
+      auto a = std::make_shared<MerlExportArgs>();
       cmd.add_option("model", a->model, "MODEL.json with three channels (r, g, b)").required();
       cli::add_out_option(cmd, a->common,
                           "X.binary (a provenance sidecar X.binary.json is written beside it)");
