@@ -1,5 +1,7 @@
 // `photogonio demo --out DIR`: simulates the built-in materials gold, blue-green and red and runs
-// the main job on each (DIR/<material>/capture and DIR/<material>/…); `make run` calls it.
+// the whole chain on each (colour calibration, capture, extraction, fits, the lighting-subset
+// study, the comparison with the virtual gonio-spectrophotometer, renders, the report:
+// DIR/<material>/…); `make run` calls it.
 #include <iostream>
 
 #include "command.h"
@@ -14,7 +16,10 @@ using namespace photogonio;
 struct DemoArgs {
   cli::CommonOptions common;
   std::string materials = "gold,blue-green,red";
-  cli::MainJobArgs job;
+  cli::MainJobArgs job{"abc,ggx,cook-torrance,ward,lafortune", "m2"};
+  std::string study_models = "abc,ggx", study_costs = "m2,chi2";
+  int study_max_evaluations = 1500;
+  bool no_study = false, no_compare = false;
   int rows = 64, stride = 8;
   int render_px = 160, render_spp = 32;
   cli::OptimizerArgs opt;
@@ -34,6 +39,16 @@ const photogonio::cli::CommandSpec demo_command{
           .capture_default_str();
       cmd.add_option("--render-spp", a->render_spp, "samples per pixel of those renders")
           .capture_default_str();
+      cmd.add_option("--study-models", a->study_models, "models of the lighting-subset study")
+          .capture_default_str();
+      cmd.add_option("--study-costs", a->study_costs, "costs of the study: " + fit::cost_names_list())
+          .capture_default_str();
+      cmd.add_option("--study-max-evaluations", a->study_max_evaluations,
+                     "evaluation budget of each study fit (local BOBYQA from the model's start)")
+          .capture_default_str();
+      cmd.add_flag("--no-study", a->no_study, "leave out the lighting-subset study");
+      cmd.add_flag("--no-compare", a->no_compare,
+                   "leave out the comparison with the virtual gonio-spectrophotometer");
       a->opt.add(cmd);
       cli::add_seed_option(cmd, a->common);
       cli::add_out_option(cmd, a->common, "the output directory");
@@ -47,6 +62,14 @@ const photogonio::cli::CommandSpec demo_command{
         o.job.models = a->job.model_list();
         o.job.cost = fit::parse_cost(a->job.cost);
         o.job.optimizer = a->opt.options(a->common.seed);
+        o.study = !a->no_study;
+        o.study_models = cli::split_list(a->study_models);
+        o.study_costs.clear();
+        for (const auto& c : cli::split_list(a->study_costs)) o.study_costs.push_back(fit::parse_cost(c));
+        if (a->study_max_evaluations < 1) throw InputError("--study-max-evaluations: must be at least 1");
+        o.study_optimizer.max_evaluations = a->study_max_evaluations;
+        o.study_optimizer.seed = a->common.seed;
+        o.compare = !a->no_compare;
         o.rows = a->rows;
         o.stride = a->stride;
         o.render_px = a->render_px;
@@ -56,8 +79,11 @@ const photogonio::cli::CommandSpec demo_command{
         o.command = cli::invocation();
         const auto result = jobs::run_demo(o);
         for (const auto& w : result.warnings) std::cerr << "warning: " << w << "\n";
-        if (!a->common.quiet)
+        if (!a->common.quiet) {
           std::cout << "wrote " << a->common.out << " (see " << a->common.out << "/README.md)\n";
+          for (const auto& m : result.materials)
+            std::cout << "report of " << m.name << ": " << m.report.string() << "\n";
+        }
       });
     }};
 

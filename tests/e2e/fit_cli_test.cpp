@@ -4,7 +4,9 @@
 // the outputs must obey the --force rule.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -211,12 +213,21 @@ TEST_F(FitCli, RunWritesSamplesFitsSummaryPlotsAndReport) {
   EXPECT_TRUE(fs::exists(out / "FIT_ward.json"));
 }
 
-// photogonio demo on a tiny scale: one material, two models, a few rows and small renders.
-TEST(DemoCli, SimulatesFitsRendersAndReports) {
+// The part of a page between <section id="ID"> and its </section>.
+std::string section_of(const std::string& html, const std::string& id) {
+  const auto a = html.find("<section id=\"" + id + "\">");
+  if (a == std::string::npos) return "";
+  return html.substr(a, html.find("</section>", a) - a);
+}
+
+// photogonio demo on a tiny scale: one material, two models, a few rows and small renders; the
+// study with two models and two costs on every subset of the six lights.
+TEST(DemoCli, SimulatesCalibratesFitsStudiesComparesRendersAndReports) {
   const fs::path out = test::temp_dir("demo_cli") / "demo";
   const std::string args =
       "demo --materials red --models lambert,ward --rows 16 --stride 32 --render-px 24 "
-      "--render-spp 2 --optimizer ga --out " +
+      "--render-spp 2 --optimizer ga --study-models lambert,ward --study-costs m2,chi2 "
+      "--study-max-evaluations 300 --out " +
       q(out) + " --quiet";
   auto r = test::run_cli(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -232,6 +243,27 @@ TEST(DemoCli, SimulatesFitsRendersAndReports) {
     EXPECT_TRUE(std::isfinite(de) && de > 0.0) << f.dump();
   }
   EXPECT_NE(read_text(out / "README.md").find("mean ΔE00 against the truth"), std::string::npos);
+  // The study: every non-empty subset of the six lights × two models × two costs.
+  const std::string results = read_text(out / "red" / "study" / "results.csv");
+  EXPECT_EQ(std::count(results.begin(), results.end(), '\n'), 1 + 63 * 2 * 2) << results.substr(0, 400);
+  // The report: a study section with box plots, a colour section with the ColorChecker result,
+  // the comparison with the virtual GCMS-3B.
+  const std::string html = read_text(out / "red" / "report.html");
+  const std::string study = section_of(html, "study");
+  EXPECT_NE(study.find("<figure class=\"plot\">"), std::string::npos);
+  EXPECT_NE(study.find("per number of training lights"), std::string::npos);
+  const std::string colour = section_of(html, "colour");
+  EXPECT_NE(colour.find("ColorChecker evaluation"), std::string::npos);
+  EXPECT_NE(colour.find("<figure class=\"plot\">"), std::string::npos);
+  // One M̂: the colour calibration's is the one the fits and the report used, and the page prints
+  // the ColorChecker's mean ΔE00 (3 significant digits).
+  EXPECT_EQ(read_json(out / "red" / "colour" / "camera_to_xyz.json").at("to_xyz"),
+            read_json(out / "red" / "camera_to_xyz.json").at("to_xyz"));
+  const auto checker = read_json(out / "red" / "colour" / "checker_summary.json");
+  char mean[32];
+  std::snprintf(mean, sizeof mean, "%.3g", checker.at("dE00").at("mean").get<double>());
+  EXPECT_NE(colour.find(std::string("<td>ΔE00</td><td>") + mean + "</td>"), std::string::npos) << mean;
+  EXPECT_NE(section_of(html, "comparison").find("<figure class=\"plot\">"), std::string::npos);
   // The same output again needs --force; a bad render size is refused before anything is made.
   r = test::run_cli(args);
   EXPECT_NE(r.exit_code, 0);

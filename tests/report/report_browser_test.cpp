@@ -1,5 +1,6 @@
 // The HTML report opens offline in headless Chromium with no script errors and no broken
-// images, and shows every section; HTML helpers against published values; bad input.
+// images, shows every section with plots wide enough to read (and a screenshot for a person);
+// HTML helpers against published values; bad input.
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -38,7 +39,9 @@ TEST(Html, Base64MatchesRfc4648TestVectors) {
 }
 
 // The page with a probe script injected first in <head>: it records window errors, console
-// errors and images that failed to decode into <pre id="test-errors">.
+// errors and images that failed to decode into <pre id="test-errors">, the sections present
+// into <pre id="test-sections">, and the displayed width (CSS px) of every plot and the
+// displayed/natural width of every render into <pre id="test-sizes">.
 std::string with_probe(const std::string& html) {
   const std::string probe = R"(<script>
 window.__errs = [];
@@ -47,15 +50,48 @@ var __ce = console.error; console.error = function () { window.__errs.push('cons
 window.addEventListener('load', function () {
   var imgs = Array.prototype.slice.call(document.images);
   imgs.forEach(function (i) { if (!(i.complete && i.naturalWidth > 0)) window.__errs.push('broken image: ' + i.alt); });
-  var d = document.createElement('pre'); d.id = 'test-errors'; d.textContent = window.__errs.join('\n'); document.body.appendChild(d);
-  var n = document.createElement('pre'); n.id = 'test-images'; n.textContent = 'images=' + imgs.length; document.body.appendChild(n);
+  var out = function (id, text) { var d = document.createElement('pre'); d.id = id; d.textContent = text; document.body.appendChild(d); };
+  var ids = Array.prototype.map.call(document.querySelectorAll('section[id]'), function (s) { return s.id; });
+  var plots = Array.prototype.map.call(document.querySelectorAll('figure.plot'), function (f) {
+    var i = f.querySelector('img'); var c = f.querySelector('figcaption');
+    return 'plot ' + (i ? Math.round(i.getBoundingClientRect().width) : 0) + ' ' + (c && c.textContent.length > 10 ? 'captioned' : 'bare'); });
+  var renders = Array.prototype.map.call(document.querySelectorAll('figure.render img'), function (i) {
+    return 'render ' + Math.round(i.getBoundingClientRect().width) + ' ' + i.naturalWidth; });
+  out('test-errors', window.__errs.join('\n'));
+  out('test-images', 'images=' + imgs.length);
+  out('test-sections', ids.join(' '));
+  out('test-sizes', plots.concat(renders).join('\n'));
 });
 </script>)";
   const auto head = html.find("<head>");
   return html.substr(0, head + 6) + probe + html.substr(head + 6);
 }
 
-TEST(ReportBrowser, OpensOfflineInHeadlessChromiumWithEverySectionAndNoErrors) {
+// The text of <pre id="ID"> in a dumped DOM.
+std::string pre_text(const std::string& dom, const std::string& id) {
+  const std::string open = "<pre id=\"" + id + "\">";
+  const auto a = dom.find(open);
+  if (a == std::string::npos) return "";
+  const auto b = dom.find("</pre>", a);
+  return dom.substr(a + open.size(), b - a - open.size());
+}
+
+// Where tests leave files for a person to look at: $PHOTOGONIO_TEST_OUTPUT, else
+// ./test-output (the build's tests folder under ctest), one folder per test.
+fs::path test_output(const std::string& name) {
+  const char* env = std::getenv("PHOTOGONIO_TEST_OUTPUT");
+  const fs::path dir = (env && *env ? fs::path(env) : fs::current_path() / "test-output") / name;
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string chromium(const fs::path& profile) {
+  return "/usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
+         "--disable-component-update --disable-sync --no-first-run --hide-scrollbars --user-data-dir='" +
+         profile.string() + "' --window-size=1400,1800 --virtual-time-budget=10000 ";
+}
+
+TEST(ReportBrowser, OpensOfflineInHeadlessChromiumWithEverySectionWidePlotsAndNoErrors) {
   if (!fs::exists("/usr/bin/chromium")) GTEST_SKIP() << "chromium is not installed";
   ASSERT_TRUE(have_gnuplot());
   const auto dir = test::temp_dir("report-run");
@@ -67,34 +103,61 @@ TEST(ReportBrowser, OpensOfflineInHeadlessChromiumWithEverySectionAndNoErrors) {
   const auto summary = write_report(dir, out, o);
   EXPECT_EQ(summary.fits, 2u);
   EXPECT_TRUE(summary.study);
-  EXPECT_GE(summary.plots, 7u);  // coverage, 3 lights' curves, u'v', 2 study metrics, residuals
+  // sensitivities, ColorChecker, coverage, 3 lights' curves, u'v', 2 study metrics, comparison,
+  // residuals
+  EXPECT_GE(summary.plots, 11u);
   EXPECT_EQ(summary.renders, 2u);
   const std::string html = slurp(out);
   // Self-contained: no external resources of any kind.
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
   EXPECT_EQ(html.find("<link"), std::string::npos);
   EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_NE(html.find("@media print"), std::string::npos);
 
   const fs::path probe_page = out.parent_path() / "probe.html";
   std::ofstream(probe_page) << with_probe(html);
   const fs::path profile = test::temp_dir("chromium-profile");
   const fs::path dom = out.parent_path() / "dom.html";
-  const std::string cmd =
-      "/usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
-      "--disable-component-update --disable-sync --no-first-run --user-data-dir='" +
-      profile.string() + "' --virtual-time-budget=10000 --dump-dom 'file://" + probe_page.string() + "' >'" +
-      dom.string() + "' 2>/dev/null";
+  const std::string cmd = chromium(profile) + "--dump-dom 'file://" + probe_page.string() + "' >'" +
+                          dom.string() + "' 2>/dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const std::string page = slurp(dom);
-  for (const auto& id : report_sections())
-    EXPECT_NE(page.find("<section id=\"" + id + "\""), std::string::npos) << id;
-  const auto errs = page.find("<pre id=\"test-errors\">");
-  ASSERT_NE(errs, std::string::npos) << "the probe did not run";
-  const std::string no_errors = "<pre id=\"test-errors\"></pre>";
-  EXPECT_EQ(page.compare(errs, no_errors.size(), no_errors), 0) << page.substr(errs, 400);
-  const auto images = page.find("<pre id=\"test-images\">images=");
-  ASSERT_NE(images, std::string::npos);
-  EXPECT_GE(std::atoi(page.c_str() + images + 29), 10);  // 8 plots and 2 renders decoded
+  ASSERT_NE(page.find("<pre id=\"test-errors\">"), std::string::npos) << "the probe did not run";
+  EXPECT_EQ(pre_text(page, "test-errors"), "");
+  std::string sections;
+  for (const auto& id : report_sections()) sections += (sections.empty() ? "" : " ") + id;
+  EXPECT_EQ(pre_text(page, "test-sections"), sections);
+  EXPECT_GE(std::atoi(pre_text(page, "test-images").c_str() + 7), 13);  // 11 plots and 2 renders decoded
+  // Every plot displays at least 600 CSS px wide in a 1400 px window and has a caption; every
+  // render at least at its natural size.
+  std::istringstream sizes(pre_text(page, "test-sizes"));
+  std::string kind;
+  std::size_t plots = 0, renders = 0;
+  while (sizes >> kind) {
+    if (kind == "plot") {
+      int width = 0;
+      std::string caption;
+      sizes >> width >> caption;
+      EXPECT_GE(width, 600) << "plot " << plots;
+      EXPECT_EQ(caption, "captioned") << "plot " << plots;
+      ++plots;
+    } else {
+      int shown = 0, natural = 0;
+      sizes >> shown >> natural;
+      EXPECT_GE(shown, natural) << "render " << renders;
+      ++renders;
+    }
+  }
+  EXPECT_EQ(plots, summary.plots);
+  EXPECT_EQ(renders, summary.renders);
+  // A screenshot of the page as a person sees it, for looking at.
+  const fs::path shot = test_output("ReportBrowser") / "report.png";
+  fs::remove(shot);
+  const std::string shoot = chromium(profile) + "--screenshot='" + shot.string() + "' 'file://" +
+                            out.string() + "' >/dev/null 2>&1";
+  ASSERT_EQ(std::system(shoot.c_str()), 0);
+  ASSERT_TRUE(fs::exists(shot));
+  EXPECT_EQ(slurp(shot).substr(1, 3), "PNG");
   fs::remove_all(profile);
 }
 

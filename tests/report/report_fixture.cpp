@@ -6,6 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "photogonio/brdf/registry.h"
+#include "photogonio/colour/checker.h"
+#include "photogonio/colour/colorchecker.h"
+#include "photogonio/colour/illuminant.h"
 #include "photogonio/core/csv.h"
 #include "photogonio/core/output.h"
 #include "photogonio/core/provenance.h"
@@ -26,6 +29,20 @@ nlohmann::json ward(double kd_scale, double alpha) {
 }
 
 }  // namespace
+
+colour::ColourMatrix write_colour_calibration(const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir / "colour");
+  const auto camera = colour::generic_camera();
+  const auto checker =
+      colour::simulate_checker(camera, colour::illuminant_from_spec("A"), colour::colorchecker_patches());
+  write_text_atomic(dir / "colour" / "sensitivities.csv", colour::camera_csv(camera));
+  write_json_atomic(dir / "camera_to_xyz.json", colour::matrix_json(checker.matrix));
+  write_text_atomic(dir / "colour" / "checker_patches.csv",
+                    colour::checker_patches_csv(checker.evaluation, camera.channels));
+  write_json_atomic(dir / "colour" / "checker_summary.json",
+                    colour::checker_summary_json(checker.evaluation));
+  return checker.matrix;
+}
 
 void write_synthetic_run(const std::filesystem::path& dir) {
   const auto truth = brdf::make_model(ward(1.0, 0.12), "truth");
@@ -74,6 +91,27 @@ void write_synthetic_run(const std::filesystem::path& dir) {
   t.metadata = {{"setup", {{"cylinder", {{"radius_mm", 56.0}}}, {"camera", {{"distance_mm", 630.0}}}}},
                 {"provenance", {{"software", "photogonio"}, {"command", "synthetic test run"}}}};
   measure::write_sample_table(t, dir / "samples.csv");
+  const auto matrix = write_colour_calibration(dir);
+  std::filesystem::create_directories(dir / "comparison");
+  CsvWriter per_sample({"light_id", "theta_l_deg", "column", "inplane_i_deg", "inplane_r_deg", "covered",
+                        "mirrored", "used", "Y_ours", "u_Y_ours", "Y_ref"});
+  const double white_y = matrix.to_xyz.row(1).sum();
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    double y_ours = 0.0, y_ref = 0.0;
+    const Eigen::Vector3d l(t.lx[i], t.ly[i], t.lz[i]), v(t.vx[i], t.vy[i], t.vz[i]);
+    const Eigen::ArrayXd f = truth->eval_one(l, v);
+    for (int c = 0; c < 3; ++c) {
+      y_ours += matrix.to_xyz(1, c) * t.beta(static_cast<Eigen::Index>(i), c) / white_y;
+      y_ref += matrix.to_xyz(1, c) * kPi * f[c] / white_y;
+    }
+    per_sample.row({t.light_id[i], format_number(t.theta_l_deg[i]), std::to_string(t.column[i]),
+                    format_number(t.inplane_i_deg[i]), format_number(t.inplane_r_deg[i]), "1", "0", "1",
+                    format_number(y_ours), format_number(0.01 * y_ours), format_number(y_ref)});
+  }
+  write_text_atomic(dir / "comparison" / "per_sample.csv", per_sample.str());
+  CsvWriter per_light({"light_id", "theta_l_deg", "samples", "compared", "delta_err_p_g", "mean_delta_uv"});
+  for (const auto& id : t.light_ids()) per_light.row({id, "0", "41", "41", "0.8", "0.0004"});
+  write_text_atomic(dir / "comparison" / "per_light.csv", per_light.str());
 
   auto fit_json = [](const nlohmann::json& model, double cost) {
     nlohmann::json params = nlohmann::json::array();

@@ -13,6 +13,7 @@
 #include "photogonio/core/output.h"
 #include "photogonio/core/provenance.h"
 #include "photogonio/geometry/setup.h"
+#include "photogonio/jobs/demo_steps.h"
 #include "photogonio/jobs/truth_comparison.h"
 #include "photogonio/report/report.h"
 #include "photogonio/simulate/capture.h"
@@ -57,6 +58,7 @@ nlohmann::json render_comparison(const std::string& material, const simulate::Ca
   o.colour = render::make_colour_transform(matrix ? render::ColourMode::srgb : render::ColourMode::camera,
                                            truth->channels(), matrix);
   o.max_de = 10.0;
+  o.noise_floor = true;
   o.metadata = {{"scene", "object"},       {"lighting", "studio"},
                 {"width", a.render_px},    {"spp", a.render_spp},
                 {"seed", a.seed},          {"truth", "simulator material " + material},
@@ -73,6 +75,8 @@ DemoResult run_demo(const DemoOptions& a) {
     throw InputError("--render-px", 0, "", "must be 0 (no renders) to 4096");
   if (a.render_spp < 1) throw InputError("--render-spp", 0, "", "must be at least 1");
   if (a.materials.empty()) throw InputError("--materials: give at least one material");
+  if (a.study && (a.study_models.empty() || a.study_costs.empty()))
+    throw InputError("--study-models, --study-costs: give at least one model and one cost");
   DemoResult result;
   StagedDirectory staged(a.out);
   std::string index = "# photogonio demo\n\n";
@@ -96,6 +100,12 @@ DemoResult run_demo(const DemoOptions& a) {
     p.options = {{"material", name}, {"rows", a.rows}, {"stride", a.stride}};
     p.seed = a.seed;
     spec.provenance = provenance_json(p);
+    nlohmann::json checker;
+    if (spec.camera.spectral) {
+      if (!a.quiet) std::cerr << "demo: colour calibration (sensitivities → M̂ → ColorChecker)\n";
+      checker = write_colour_calibration(*spec.camera.spectral, spec.light_spd_spec, dir / "colour",
+                                         provenance_json(p));
+    }
     if (!a.quiet) std::cerr << "demo: simulating " << name << "\n";
     const auto capture = simulate::simulate_capture(spec, dir / "capture");
     fit::PipelineOptions o = a.job;
@@ -104,6 +114,28 @@ DemoResult run_demo(const DemoOptions& a) {
     o.provenance = provenance_json(p);
     if (!a.quiet) std::cerr << "demo: fitting " << name << "\n";
     const auto out = fit::run_pipeline(capture.manifest, dir, o);
+    if (a.study) {
+      if (!a.quiet) std::cerr << "demo: lighting-subset study of " << name << "\n";
+      fit::StudyOptions so;
+      so.models = a.study_models;
+      so.costs = a.study_costs;
+      so.optimizers = {a.study_optimizer.kind};
+      so.seeds = {a.seed};
+      so.base.optimizer = a.study_optimizer;
+      if (fs::exists(dir / "camera_to_xyz.json"))
+        so.base.matrix = colour::read_matrix_json(dir / "camera_to_xyz.json");
+      so.quiet = a.quiet;
+      Provenance sp = p;
+      sp.options["study"] = fit::study_config_json(so);
+      run_demo_study(dir / out.samples_csv, so, dir / "study", provenance_json(sp));
+    }
+    nlohmann::json instrument;
+    if (a.compare) {
+      if (!a.quiet) std::cerr << "demo: comparing " << name << " with the virtual GCMS-3B\n";
+      instrument = compare_with_instrument(*material, name, dir / out.samples_csv, spec.camera.spec,
+                                           spec.light_spd_spec, dir / "camera_to_xyz.json",
+                                           dir / "reference" / "gcms-3b.csv", dir / "comparison", a.command);
+    }
     nlohmann::json comparison;
     if (a.render_px > 0) {
       if (!a.quiet) std::cerr << "demo: rendering " << name << "\n";
@@ -113,12 +145,20 @@ DemoResult run_demo(const DemoOptions& a) {
     ro.seed = a.seed;
     ro.title = "photogonio demo — " + name;
     ro.command = {a.command};
+    ro.run_label = (a.out / name).string();  // not the staging directory
+    ro.render = a.render_px == 0;            // with the side-by-side renders the report needs no others
+    ro.render_size_px = 160;
     report::write_report(dir, dir / "report.html", ro);
     index += "- report: " + name + "/report.html\n";
     result.warnings.insert(result.warnings.end(), out.warnings.begin(), out.warnings.end());
     index += "## " + name + "\n\n- samples: " + name + "/" + out.samples_csv.string() +
              "\n- summary: " + name + "/" + out.summary_md.string() + "\n";
     for (const auto& pl : out.plots) index += "- plot: " + name + "/" + pl.string() + "\n";
+    if (!checker.is_null())
+      index += "- colour: " + name + "/colour (M̂ and the ColorChecker: mean ΔE00 " +
+               format_number(std::round(100.0 * checker["dE00"]["mean"].get<double>()) / 100.0) + ")\n";
+    if (a.study) index += "- study: " + name + "/study/results.csv (every subset of the lights)\n";
+    if (!instrument.is_null()) index += "- comparison with the virtual GCMS-3B: " + name + "/comparison\n";
     if (!comparison.is_null()) {
       index += "- renders: " + name + "/renders/side_by_side.png (truth, then each fit; ΔE00 below)\n";
       for (const auto& f : comparison["fits"])
@@ -127,7 +167,7 @@ DemoResult run_demo(const DemoOptions& a) {
     }
     std::ifstream md(dir / out.summary_md);
     index += "\n" + std::string(std::istreambuf_iterator<char>(md), {}) + "\n";
-    result.materials.push_back({name, out, comparison});
+    result.materials.push_back({name, out, a.out / name / "report.html", checker, instrument, comparison});
   }
   write_text_atomic(staged.path() / "README.md", index);
   staged.commit();

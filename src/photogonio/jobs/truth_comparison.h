@@ -29,6 +29,10 @@ struct TruthComparisonOptions {
   double max_de = 10.0;      // ΔE00 at the top of the difference colour scale
   // Recorded in comparison.json; a "material_sampling" entry is set to the truth's sampling.
   nlohmann::json metadata = nlohmann::json::object();
+  // Render the truth a second time with seed + 1 and record the ΔE00 between the two truth
+  // renders as comparison.json's "noise_floor" (mean/median/p95/max, the seeds): the Monte
+  // Carlo noise a fit's ΔE00 map shows at these settings even for a perfect model.
+  bool noise_floor = false;
 };
 
 // If `truth` is a built-in simulator material, it borrows the sampler of the first of `fits`
