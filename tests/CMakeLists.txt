@@ -60,7 +60,7 @@ photogonio_test(simulate MODULES simulate measure)
 photogonio_test(fit MODULES fit simulate SLOW NoisyFit.* Recovery.*)
 photogonio_test(gonio MODULES gonio simulate)
 photogonio_test(render MODULES render)
-photogonio_test(report MODULES report simulate SLOW ReportBrowser.*)
+photogonio_test(report MODULES report simulate SLOW ReportBrowser.* ReportFigures.*)
 photogonio_test(jobs MODULES jobs)
 photogonio_test(e2e MODULES core LIBS photogonio_opencv  # render_cli_test reads EXR/PNG with OpenCV
   SLOW FitCli.* DemoCli.* ReportCli.* ExportCli.* GonioCli.ReferenceToSamplesThenCompareTwoInstruments
