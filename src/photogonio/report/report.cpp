@@ -2,6 +2,7 @@
 
 #include "photogonio/core/output.h"
 #include "photogonio/core/version.h"
+#include "photogonio/report/brdf_views.h"
 #include "photogonio/report/html.h"
 #include "photogonio/report/run_data.h"
 #include "photogonio/report/sections.h"
@@ -76,7 +77,7 @@ ReportSummary write_report(const fs::path& dir, const fs::path& out_html, const 
   body += section(ids[0], titles[0], setup_section(run, options));
   body += section(ids[1], titles[1], colour_section(run, page));
   body += section(ids[2], titles[2], coverage_section(run, page));
-  body += section(ids[3], titles[3], curves_section(run, fits, page));
+  body += section(ids[3], titles[3], curves_section(run, fits, page) + brdf_views(run, page));
   body += section(ids[4], titles[4], chromaticity_section(run, fits, page));
   body += section(ids[5], titles[5], study_section(run, page));
   body += section(ids[6], titles[6], comparison_section(run, page));
