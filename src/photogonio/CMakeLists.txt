@@ -10,7 +10,7 @@ photogonio_module(gonio DEPS core colour measure brdf)
 photogonio_module(simulate DEPS core brdf colour geometry imaging measure gonio)
 photogonio_module(render DEPS core brdf colour imaging geometry)
 photogonio_module(report DEPS core brdf colour measure fit gonio render)
-photogonio_module(jobs DEPS core colour geometry measure fit simulate render report)
+photogonio_module(jobs DEPS core colour geometry measure fit gonio simulate render report)
 
 # The one installed library: every module's objects.
 add_library(photogonio STATIC)

@@ -31,6 +31,9 @@ TEST(Demo, RefusesBadOptionsAndWritesNothing) {
   o.render_spp = 1;
   o.materials.clear();
   EXPECT_EQ(message_of(o), "--materials: give at least one material");
+  o.materials = {"red"};
+  o.study_models.clear();
+  EXPECT_NE(message_of(o).find("--study-models"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(o.out));
 }
 

@@ -1,6 +1,6 @@
 // The truth beside fits (jobs/truth_comparison.h): a material compared with itself differs by
 // nothing, a visibly different one by more than a just-noticeable difference, and a built-in
-// simulator truth borrows the first fit's lobe sampler.
+// simulator truth borrows the first fit's lobe sampler; the noise floor is Monte Carlo noise.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -55,6 +55,26 @@ TEST(TruthComparison, AMaterialAgainstItselfDiffersByNothing) {
   EXPECT_EQ(summary["fits"][0]["delta_e00_mean"].get<double>(), 0.0);
   EXPECT_TRUE(std::filesystem::exists(dir / "side_by_side.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "comparison.json"));
+}
+
+// The truth rendered again with another seed differs by Monte Carlo noise alone: more than the
+// same material with the same random numbers (0), and less with more samples per pixel.
+TEST(TruthComparison, TheNoiseFloorIsMonteCarloNoiseThatFallsWithTheSamples) {
+  const auto truth = ward();
+  auto floor_at = [&](int spp) {
+    const auto dir = test::temp_dir("truth_floor_" + std::to_string(spp));
+    auto o = small_sphere(*truth);
+    o.render.samples_per_pixel = spp;
+    o.noise_floor = true;
+    const auto summary = render_truth_comparison(dir, {"truth", truth}, nullptr, {{"same", ward()}}, o);
+    EXPECT_EQ(summary["fits"][0]["delta_e00_mean"].get<double>(), 0.0);
+    EXPECT_EQ(test::read_json(dir / "comparison.json")["noise_floor"], summary["noise_floor"]);
+    EXPECT_EQ(summary["noise_floor"]["seeds"], nlohmann::json({7, 8}));
+    return summary["noise_floor"]["delta_e00_mean"].get<double>();
+  };
+  const double coarse = floor_at(1), fine = floor_at(16);
+  EXPECT_GT(coarse, 0.0);
+  EXPECT_LT(fine, coarse);
 }
 
 TEST(TruthComparison, AHalvedAlbedoIsVisible) {
