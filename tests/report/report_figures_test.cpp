@@ -107,7 +107,6 @@ TEST(ReportFigures, AgreeWithSummaryMdAndTheFitJsonsThroughTheRunsColourMatrix) 
   const std::string srgb = test::read_text(dir / "srgb.html");
   EXPECT_NE(table_cell(srgb, "ward", "duv_mean"), table_cell(html, "ward", "duv_mean"));
   EXPECT_NE(srgb.find("linear sRGB"), std::string::npos);
-  (void)matrix;
 }
 
 }  // namespace
