@@ -31,6 +31,9 @@ TEST(Demo, RefusesBadOptionsAndWritesNothing) {
   o.render_spp = 1;
   o.materials.clear();
   EXPECT_EQ(demo_error(o), "--materials: give at least one material");
+  o.materials = {"red"};
+  o.study_models.clear();
+  EXPECT_NE(demo_error(o).find("--study-models"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(o.out));
 }
 
