@@ -252,11 +252,14 @@ TEST(BrdfExplorerExport, RefusesModelsWithoutAClosedForm) {
   const auto spectral = brdf::make_model(nlohmann::json::parse(
       R"({"model":"lambert","channels":["a","b","c","d"],"params":{"kd":[0.1,0.2,0.3,0.4]}})"));
   EXPECT_THROW(render::brdf_explorer_file(*spectral, "four.json"), InputError);
+  const auto film = brdf::make_model(
+      nlohmann::json::parse(R"({"model":"thin-film","channels":["r","g","b"],"params":{}})"));
+  EXPECT_THROW(render::brdf_explorer_file(*film, "film.json"), InputError);
+  // Every registered model but the measured table and the spectral film has its formula.
   for (const auto& info : brdf::registered_models()) {
     const auto supported = render::brdf_explorer_models();
-    if (std::find(supported.begin(), supported.end(), info.name) != supported.end()) continue;
-    // Every model outside the list is refused, whatever its description.
-    EXPECT_TRUE(info.name == "merl" || info.name.find("thin-film") != std::string::npos) << info.name;
+    const bool listed = std::find(supported.begin(), supported.end(), info.name) != supported.end();
+    EXPECT_EQ(listed, info.name != "merl" && info.name != "thin-film") << info.name;
   }
 }
 
