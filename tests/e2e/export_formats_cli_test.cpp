@@ -1,5 +1,5 @@
 // `photogonio export alta` and `export brdf-explorer` through the CLI: the files written, read
-// back by the format's documented layout [ALTA-data], [BrdfExplorer]; bad input exits 2 and
+// back by the format's documented layout [ALTA], [BrdfExplorer]; bad input exits 2 and
 // writes nothing.
 #include <cmath>
 #include <filesystem>

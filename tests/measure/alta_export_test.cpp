@@ -1,4 +1,4 @@
-// ALTA export read back by a reader written from ALTA's data-format documentation [ALTA-data]:
+// ALTA export read back by a reader written from ALTA's data-format documentation [ALTA]:
 // "#" + letter lines are key/value header entries, "# " lines comments, "#ALTA END HEADER" (or
 // the first non-comment line) ends the header, then rows of DIM[0] inputs and DIM[1] outputs.
 #include <cmath>

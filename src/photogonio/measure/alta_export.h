@@ -1,5 +1,5 @@
 #pragma once
-// ALTA's textual data format [ALTA-data]: a header of "#KEY value" lines (#DIM n_in n_out,
+// ALTA's textual data format [ALTA]: a header of "#KEY value" lines (#DIM n_in n_out,
 // #PARAM_IN, #PARAM_OUT), "# " comment lines, "#ALTA END HEADER", then one row per sample of
 // n_in input coordinates and n_out values. Written for a SampleTable (its rows) or a model
 // tabulated on a Rusinkiewicz grid; the values are f_r in 1/sr per channel.
