@@ -39,7 +39,7 @@ TEST(UncertaintyTable, NoSigmasNoUncertainty) {
   UncertaintyTableOptions o;
   o.row_px = setup.camera.principal_y_px;
   o.stride = 64;
-  const CsvTable csv = parse(uncertainty_table(setup, SetupSigmas{}, o).csv);
+  const CsvTable csv = parse_csv(uncertainty_table(setup, SetupSigmas{}, o).csv, "uncertainty table");
   ASSERT_GT(csv.row_count(), 0u);
   for (std::size_t r = 0; r < csv.row_count(); ++r)
     for (const char* u : {"u_theta_s_deg", "u_inplane_i_deg", "u_inplane_r_deg"})

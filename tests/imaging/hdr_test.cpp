@@ -14,7 +14,7 @@
 namespace photogonio::imaging {
 namespace {
 
-using test::BracketSpec;
+using bracket_fixture::BracketSpec;
 
 std::vector<BracketFrame> frames_of(const std::vector<Image>& images) {
   std::vector<BracketFrame> f;
@@ -35,14 +35,14 @@ TEST(HdrLinear, NoiseFreeBracketGivesTheRadianceExactly) {
   BracketSpec s;
   s.noise = false;
   s.quantise = false;
-  const auto bracket = test::make_bracket(s);
+  const auto bracket = bracket_fixture::make_bracket(s);
   const HdrResult r = merge_linear(frames_of(bracket), options_for(s));
   double worst = 0;
   for (int y = 0; y < s.height; ++y)
     for (int x = 0; x < s.width; ++x)
       for (int c = 0; c < 3; ++c) {
         if (is_hot(s, x)) continue;
-        const double truth = test::true_radiance(s, x, y, c);
+        const double truth = bracket_fixture::true_radiance(s, x, y, c);
         worst = std::max(worst, std::abs(r.radiance.at(x, y, c) - truth) / truth);
       }
   EXPECT_LT(worst, 1e-5);
@@ -50,7 +50,7 @@ TEST(HdrLinear, NoiseFreeBracketGivesTheRadianceExactly) {
 
 TEST(HdrLinear, SaturatedInEveryExposureIsFlaggedNotMerged) {
   BracketSpec s;
-  const auto bracket = test::make_bracket(s);
+  const auto bracket = bracket_fixture::make_bracket(s);
   const HdrResult r = merge_linear(frames_of(bracket), options_for(s));
   const std::size_t expected = std::size_t(s.hot_end - s.hot_begin) * s.height * 3;
   EXPECT_EQ(r.saturated_count, expected);
@@ -70,7 +70,7 @@ TEST(HdrLinear, SaturatedInEveryExposureIsFlaggedNotMerged) {
 
 TEST(HdrLinear, MatchesGroundTruthWithinItsOwnVarianceAndBeatsEqualWeights) {
   BracketSpec s;
-  const auto bracket = test::make_bracket(s);
+  const auto bracket = bracket_fixture::make_bracket(s);
   const HdrOptions o = options_for(s);
   const HdrResult r = merge_linear(frames_of(bracket), o);
   // Second estimator: equal weights over the same usable exposures.
@@ -81,7 +81,7 @@ TEST(HdrLinear, MatchesGroundTruthWithinItsOwnVarianceAndBeatsEqualWeights) {
       for (int c = 0; c < 3; ++c) {
         if (is_hot(s, x)) continue;
         const std::size_t i = r.radiance.index(x, y, c);
-        const double truth = test::true_radiance(s, x, y, c);
+        const double truth = bracket_fixture::true_radiance(s, x, y, c);
         const double z = (r.radiance.data[i] - truth) / std::sqrt(r.variance.data[i]);
         z2 += z * z;
         z_sum += z;
@@ -113,7 +113,7 @@ TEST(HdrLinear, DarkFrameIsSubtractedAfterSaturationIsJudged) {
   BracketSpec s;
   s.noise = false;
   s.quantise = false;
-  auto bracket = test::make_bracket(s);
+  auto bracket = bracket_fixture::make_bracket(s);
   std::vector<Image> darks;
   for (auto& im : bracket) {
     Image d(im.width, im.height, 3, 0.0f);
@@ -131,7 +131,7 @@ TEST(HdrLinear, DarkFrameIsSubtractedAfterSaturationIsJudged) {
   const HdrResult r = merge_linear(frames, options_for(s));
   for (int x = 0; x < s.width; x += 7) {
     if (is_hot(s, x)) continue;
-    const double truth = test::true_radiance(s, x, 3, 1);
+    const double truth = bracket_fixture::true_radiance(s, x, 3, 1);
     EXPECT_NEAR(r.radiance.at(x, 3, 1), truth, 2e-3 * truth) << x;
   }
 }
@@ -141,7 +141,7 @@ TEST(HdrLinear, DarkFrameIsSubtractedAfterSaturationIsJudged) {
 TEST(HdrLinear, NoisyDarkFramesAreCountedInTheVariance) {
   BracketSpec s;
   s.hot_begin = s.hot_end = 0;
-  auto bracket = test::make_bracket(s);
+  auto bracket = bracket_fixture::make_bracket(s);
   const double dark_rate_dn_per_s = 2000;  // 128 DN in the longest exposure: more than the signal
   std::mt19937_64 rng(99);
   std::normal_distribution<double> read(0.0, s.read_noise_dn);
@@ -167,7 +167,7 @@ TEST(HdrLinear, NoisyDarkFramesAreCountedInTheVariance) {
   for (int y = 0; y < s.height; ++y)
     for (int x = 0; x < s.width; ++x)
       for (int c = 0; c < 3; ++c) {
-        const double truth = test::true_radiance(s, x, y, c);
+        const double truth = bracket_fixture::true_radiance(s, x, y, c);
         const double z = (r.radiance.at(x, y, c) - truth) / std::sqrt(r.variance.at(x, y, c));
         z2 += z * z;
         ++n;
@@ -179,7 +179,7 @@ TEST(HdrLinear, MissingExposureOrWhiteLevelIsAnInputErrorNamingTheFile) {
   BracketSpec s;
   s.width = 16;
   s.height = 4;
-  auto bracket = test::make_bracket(s);
+  auto bracket = bracket_fixture::make_bracket(s);
   bracket[2].meta.exposure_s = std::numeric_limits<double>::quiet_NaN();
   try {
     merge_linear(frames_of(bracket), options_for(s));
@@ -197,7 +197,7 @@ TEST(HdrLinear, MismatchedSizesNameBothImages) {
   BracketSpec s;
   s.width = 16;
   s.height = 4;
-  auto bracket = test::make_bracket(s);
+  auto bracket = bracket_fixture::make_bracket(s);
   bracket[3] = Image(17, 4, 3);
   bracket[3].meta = bracket[0].meta;
   bracket[3].meta.source = "odd-one.tif";
@@ -218,7 +218,7 @@ class HdrFiles : public ::testing::Test {
     spec_.width = 200;
     spec_.height = 40;
     spec_.hot_begin = spec_.hot_end = 0;
-    bracket_ = test::make_bracket(spec_);
+    bracket_ = bracket_fixture::make_bracket(spec_);
     for (std::size_t k = 0; k < bracket_.size(); ++k) {
       files_.push_back(
           {dir_ / ("e" + std::to_string(k) + ".tif"), std::numeric_limits<double>::quiet_NaN(), {}});
@@ -311,7 +311,7 @@ struct Accuracy {
 // Relative RMS errors against the ground truth, over all pixels and over the highlight alone
 // (truth above ten times the diffuse base), for both merges of the same stack.
 Accuracy compare_merges(const BracketSpec& s) {
-  const auto bracket = test::make_bracket(s);
+  const auto bracket = bracket_fixture::make_bracket(s);
   const auto ldr = to_8bit_nonlinear(bracket);
   std::vector<const Image*> ptrs;
   for (const auto& im : ldr) ptrs.push_back(&im);
@@ -328,13 +328,13 @@ Accuracy compare_merges(const BracketSpec& s) {
     int m = 0;
     for (int y = 0; y < s.height; ++y)
       for (int x = 0; x < s.width; ++x) {
-        log_ratio += std::log(test::true_radiance(s, x, y, c) / d.radiance.at(x, y, c));
+        log_ratio += std::log(bracket_fixture::true_radiance(s, x, y, c) / d.radiance.at(x, y, c));
         ++m;
       }
     const double scale = std::exp(log_ratio / m);
     for (int y = 0; y < s.height; ++y)
       for (int x = 0; x < s.width; ++x) {
-        const double truth = test::true_radiance(s, x, y, c);
+        const double truth = bracket_fixture::true_radiance(s, x, y, c);
         const double rl = std::pow((lin.radiance.at(x, y, c) - truth) / truth, 2);
         const double rd = std::pow((scale * d.radiance.at(x, y, c) - truth) / truth, 2);
         e[0] += rl;

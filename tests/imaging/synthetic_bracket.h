@@ -9,7 +9,7 @@
 
 #include "photogonio/imaging/image.h"
 
-namespace photogonio::imaging::test {
+namespace photogonio::imaging::bracket_fixture {
 
 struct BracketSpec {
   int width = 512, height = 24;
@@ -79,4 +79,4 @@ inline std::vector<Image> make_bracket(const BracketSpec& s) {
   return out;
 }
 
-}  // namespace photogonio::imaging::test
+}  // namespace photogonio::imaging::bracket_fixture
