@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -269,6 +270,93 @@ TEST(BadImages, MissingEmptyAndGarbageFilesNameTheFile) {
   write_image8(dir / "half.jpg", Image(64, 64, 3, 90.0f));
   fs::resize_file(dir / "half.jpg", 200);
   EXPECT_NE(message_of([&] { read_image(dir / "half.jpg"); }).find("half.jpg"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace photogonio::imaging
+
+namespace photogonio::imaging {
+namespace {
+
+// Overwrites IFD 0's entry of `tag` of a little-endian TIFF with one LONG `value` (in place).
+void patch_tag(const fs::path& p, std::uint16_t tag, std::uint32_t value) {
+  std::fstream f(p, std::ios::in | std::ios::out | std::ios::binary);
+  auto u16 = [&](std::streamoff at) {
+    unsigned char b[2];
+    f.seekg(at);
+    f.read(reinterpret_cast<char*>(b), 2);
+    return static_cast<std::uint16_t>(b[0] | b[1] << 8);
+  };
+  char magic[2];
+  f.read(magic, 2);
+  ASSERT_EQ(std::string(magic, 2), "II");
+  unsigned char off[4];
+  f.seekg(4);
+  f.read(reinterpret_cast<char*>(off), 4);
+  const std::streamoff ifd = off[0] | off[1] << 8 | off[2] << 16 | static_cast<std::streamoff>(off[3]) << 24;
+  const int entries = u16(ifd);
+  for (int k = 0; k < entries; ++k) {
+    const std::streamoff e = ifd + 2 + 12 * k;
+    if (u16(e) != tag) continue;
+    const unsigned char bytes[10] = {4,
+                                     0,
+                                     1,
+                                     0,
+                                     0,
+                                     0,
+                                     static_cast<unsigned char>(value),
+                                     static_cast<unsigned char>(value >> 8),
+                                     static_cast<unsigned char>(value >> 16),
+                                     static_cast<unsigned char>(value >> 24)};
+    f.seekp(e + 2);
+    f.write(reinterpret_cast<const char*>(bytes), 10);
+    return;
+  }
+  FAIL() << "no tag " << tag;
+}
+
+Image grey(int w, int h, float largest) {
+  Image img(w, h, 1);
+  for (std::size_t i = 0; i < img.data.size(); ++i)
+    img.data[i] = std::round(largest * static_cast<float>(i) / static_cast<float>(img.data.size() - 1));
+  img.meta.exposure_s = 0.01;
+  img.meta.channel_names = {"y"};
+  return img;
+}
+
+TEST(TiffTags, TwelveBitsInSixteenBitSamplesAreReadWithTheirOwnWhiteLevel) {
+  const fs::path p = test::temp_dir("tiff12") / "a.tif";
+  const Image img = grey(16, 8, 4095.0f);
+  write_tiff16(p, img);
+  patch_tag(p, 258, 12);  // BitsPerSample
+  const Image back = read_image(p);
+  ASSERT_EQ(back.data.size(), img.data.size());
+  for (std::size_t i = 0; i < img.data.size(); ++i) ASSERT_EQ(back.data[i], img.data[i]) << i;
+}
+
+TEST(TiffTags, ACodeAboveWhatBitsPerSampleAllowsIsAnInputError) {
+  const fs::path p = test::temp_dir("tiff12bad") / "a.tif";
+  Image img = grey(16, 8, 4000.0f);
+  img.at(3, 5, 0) = 40000.0f;  // one 16-bit code
+  write_tiff16(p, img);
+  patch_tag(p, 258, 12);  // labelled 12-bit
+  const std::string msg = message_of([&] { (void)read_image(p); });
+  EXPECT_NE(msg.find(p.string()), std::string::npos) << msg;
+  EXPECT_NE(msg.find("BitsPerSample"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("4095"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("row 5 holds the code 40000"), std::string::npos) << msg;
+}
+
+TEST(TiffTags, DimensionsBeyondAnIntAreAnInputErrorNotACast) {
+  const fs::path dir = test::temp_dir("tiffdim");
+  for (const std::uint16_t tag : {std::uint16_t{256}, std::uint16_t{257}}) {
+    const fs::path p = dir / ("t" + std::to_string(tag) + ".tif");
+    write_tiff16(p, grey(16, 8, 100.0f));
+    patch_tag(p, tag, 4000000000u);
+    const std::string msg = message_of([&] { (void)read_image_header(p); });
+    EXPECT_NE(msg.find(p.string()), std::string::npos) << msg;
+    EXPECT_NE(msg.find(tag == 256 ? "ImageWidth" : "ImageLength"), std::string::npos) << msg;
+  }
 }
 
 }  // namespace

@@ -108,6 +108,41 @@ TEST_F(ManifestTest, BadFieldsAreNamed) {
   expect_error("setup = \"setup.toml\"\n[regions\n", "manifest.toml");
 }
 
+TEST_F(ManifestTest, ContradictionsAreNamedWithTheirLine) {
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string s = base();
+    const auto p = s.find(from);
+    EXPECT_NE(p, std::string::npos) << from;
+    return s.replace(p, from.size(), to);
+  };
+  auto message = [&](const std::string& text) -> std::string {
+    try {
+      parse(text);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  // b1.tif (line 29 of base()) listed first as a2.tif's file (line 22).
+  const std::string twice = message(with("file = \"a2.tif\"", "file = \"./b1.tif\""));
+  EXPECT_NE(twice.find("manifest.toml:29: field 'lights[1].images[0].file'"), std::string::npos) << twice;
+  EXPECT_NE(twice.find("listed twice (also line 22, lights[0].images[1].file)"), std::string::npos) << twice;
+  // An image as its own dark frame, per image and through the light's default.
+  const std::string own = message(with("dark = [\"dark2.tif\"]", "dark = [\"dark2.tif\", \"a2.tif\"]"));
+  EXPECT_NE(own.find("field 'lights[0].images[1].dark'"), std::string::npos) << own;
+  EXPECT_NE(own.find("its own dark frame"), std::string::npos) << own;
+  const std::string own_light = message(with("dark = \"dark1.tif\"", "dark = \"a1.tif\""));
+  EXPECT_NE(own_light.find("field 'lights[0].dark'"), std::string::npos) << own_light;
+  // exposure_override states that exposure_s wins: it needs one.
+  const std::string lone = message(with("  dark = []\n", "  dark = []\n  exposure_override = true\n"));
+  EXPECT_NE(lone.find("lights[1].images[0].exposure_override"), std::string::npos) << lone;
+  const Manifest m = parse(with("exposure_s = 0.04", "exposure_s = 0.04\n  exposure_override = true"));
+  EXPECT_TRUE(m.lights[0].images[1].exposure_override);
+  EXPECT_FALSE(m.lights[0].images[0].exposure_override);
+  EXPECT_EQ(m.lights[0].images[0].line, 20);  // its exposure_s
+  EXPECT_EQ(m.lights[1].images[0].line, 29);  // its file (no exposure_s)
+}
+
 TEST_F(ManifestTest, GeometricUncertaintyInlineOrByPath) {
   std::string s = base();
   s.insert(0, "uncertainty = \"sigmas.toml\"\n");

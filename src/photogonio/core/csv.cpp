@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "photogonio/core/error.h"
+#include "photogonio/core/input_file.h"
 
 namespace photogonio {
 
@@ -106,11 +107,7 @@ CsvTable parse_csv(const std::string& text, const std::string& source) {
 }
 
 CsvTable read_csv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, "", "cannot open the file (missing or unreadable)");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_csv(ss.str(), path.string());
+  return parse_csv(read_input_file(path, "a CSV file"), path.string());
 }
 
 std::string format_number(double value) {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "photogonio/core/error.h"
+#include "photogonio/core/input_file.h"
 #include "photogonio/core/output.h"
 #include "photogonio/core/version.h"
 
@@ -43,11 +44,7 @@ std::string command_line(int argc, const char* const* argv) {
 }
 
 nlohmann::json read_json_file(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string(), 0, "", "cannot open the file (missing or unreadable)");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::string text = read_input_file(path, "a JSON file");
   // Nesting deeper than any description or sidecar of the product needs is refused while
   // parsing, before anything recursive (printing, destruction, a model reader) meets it.
   constexpr int kMaxDepth = 128;

@@ -2,11 +2,13 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <sstream>
 
 #include "photogonio/core/csv.h"
 #include "photogonio/core/error.h"
+#include "photogonio/core/input_file.h"
 #include "photogonio/geometry/camera_model.h"
 #include "photogonio/geometry/toml_fields.h"
 
@@ -25,9 +27,29 @@ const toml::table& required_table(const toml::table& root, const std::string& ke
   return *node->as_table();
 }
 
-[[noreturn]] void bad(const std::string& source, const std::string& field, const std::string& message) {
-  throw InputError(source, 0, field, message);
+// The line of a field ("camera.principal_px", "light[2].theta_deg") in the TOML it came from, or
+// of its table when the field is absent; 0 when there is no TOML.
+using FieldLine = std::function<long(const std::string& field)>;
+
+long toml_field_line(const toml::table& root, const std::string& field) {
+  const auto dot = field.find('.');
+  if (dot == std::string::npos) return 0;
+  std::string table = field.substr(0, dot);
+  const std::string key = field.substr(dot + 1);
+  const toml::node* t = nullptr;
+  if (const auto bracket = table.find('['); bracket != std::string::npos) {
+    const std::size_t index = std::stoul(table.substr(bracket + 1));
+    const toml::array* arr = root.get_as<toml::array>(table.substr(0, bracket));
+    if (arr && index < arr->size()) t = arr->get(index);
+  } else {
+    t = root.get(table);
+  }
+  if (!t || !t->is_table()) return 0;
+  const toml::node* n = t->as_table()->get(key);
+  return line_of(n ? *n : *t);
 }
+
+void check_setup(const Setup& s, const std::string& source, const FieldLine& line_of_field);
 
 }  // namespace
 
@@ -39,7 +61,15 @@ const Light& Setup::light(const std::string& id) const {
   throw InputError("setup: unknown light id '" + id + "' (known: " + known + ")");
 }
 
-void validate_setup(const Setup& s, const std::string& source) {
+void validate_setup(const Setup& s, const std::string& source) { check_setup(s, source, nullptr); }
+
+namespace {
+
+void check_setup(const Setup& s, const std::string& source, const FieldLine& line_of_field) {
+  const auto bad = [&](const std::string&, const std::string& field, const std::string& message) {
+    throw InputError(source, line_of_field ? line_of_field(field) : 0, field, message);
+  };
+
   const auto finite = [](double v) { return std::isfinite(v); };
   if (!finite(s.cylinder.radius_mm) || s.cylinder.radius_mm <= 0)
     bad(source, "cylinder.radius_mm", "must be > 0");
@@ -84,6 +114,8 @@ void validate_setup(const Setup& s, const std::string& source) {
       bad(source, p + "elevation_deg", "must be in (-90, 90)");
   }
 }
+
+}  // namespace
 
 Setup parse_setup(const toml::table& root, const std::string& source) {
   Setup s;
@@ -154,7 +186,7 @@ Setup parse_setup(const toml::table& root, const std::string& source) {
       s.lights.push_back(l);
     }
   }
-  validate_setup(s, source);
+  check_setup(s, source, [&root](const std::string& field) { return toml_field_line(root, field); });
   return s;
 }
 
@@ -169,11 +201,7 @@ Setup parse_setup_text(const std::string& text, const std::string& source) {
 }
 
 Setup load_setup(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open the setup file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_setup_text(ss.str(), path.string());
+  return parse_setup_text(read_input_file(path, "a setup TOML file"), path.string());
 }
 
 std::string to_toml(const Setup& s) {

@@ -13,6 +13,7 @@
 #include <tbb/parallel_for.h>
 
 #include "photogonio/core/error.h"
+#include "photogonio/core/input_file.h"
 #include "photogonio/core/units.h"
 #include "photogonio/geometry/camera_model.h"
 #include "photogonio/geometry/pixel_geometry.h"
@@ -142,12 +143,13 @@ SetupSigmas parse_sigmas(const toml::table& root, const std::string& source, con
 }
 
 SetupSigmas load_sigmas(const std::filesystem::path& path, const Setup& setup) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open the sigmas file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  const std::string text = read_input_file(path, "a sigmas TOML file");
   try {
-    return parse_sigmas(toml::parse(ss.str(), path.string()), path.string(), setup);
+    const toml::table root = toml::parse(text, path.string());
+    if (root.empty())
+      throw InputError(path.string(), 0, "",
+                       "states no uncertainty (an empty sigmas file; docs/geometry.md)");
+    return parse_sigmas(root, path.string(), setup);
   } catch (const toml::parse_error& e) {
     throw InputError(path.string(), static_cast<long>(e.source().begin.line), "",
                      "TOML syntax error: " + std::string(e.description()));

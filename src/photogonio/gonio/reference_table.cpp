@@ -8,6 +8,7 @@
 
 #include "photogonio/core/csv.h"
 #include "photogonio/core/error.h"
+#include "photogonio/core/input_file.h"
 #include "photogonio/core/units.h"
 
 namespace photogonio::gonio {
@@ -242,11 +243,7 @@ ReferenceTable parse_reference_csv(const std::string& text, const std::string& s
 }
 
 ReferenceTable read_reference_csv(const std::filesystem::path& path, const ReadOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, "", "cannot open the reference table");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse_reference_csv(buffer.str(), path.string(), options);
+  return parse_reference_csv(read_input_file(path, "a reference table CSV"), path.string(), options);
 }
 
 ReferenceTable to_radiance_factor(const ReferenceTable& table) {

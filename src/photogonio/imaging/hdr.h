@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "photogonio/imaging/image.h"
@@ -79,10 +80,19 @@ HdrResult merge_linear(const std::vector<BracketFrame>& frames, const HdrOptions
 
 // The same from files, streamed in bands of `chunk_rows` rows so that only the output and
 // one band of each exposure are in memory. exposure_s NaN: taken from the file's metadata.
+//
+// A dark frame brighter than its image on average (over the rows read) is an InputError: the
+// two were swapped or the dark frame is not of this camera. "Brighter" means by more than
+// three standard errors of the mean of image − dark, so an image that holds only the dark
+// signal (no light reached those rows) passes. The error names where the image was listed
+// (origin_*: e.g. the manifest, its line and field), or the dark file when origin_file is empty.
 struct BracketFile {
   std::filesystem::path path;
   double exposure_s = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::filesystem::path> dark;  // averaged; empty = no dark frame
+  std::string origin_file;
+  long origin_line = 0;
+  std::string origin_field;
 };
 HdrResult merge_linear_files(const std::vector<BracketFile>& files, const HdrOptions& options = {},
                              const ReadOptions& read = {}, int chunk_rows = 256);

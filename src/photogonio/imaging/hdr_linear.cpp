@@ -179,6 +179,36 @@ void merge_rows(const std::vector<BracketFrame>& frames, const Bracket& b, const
   });
 }
 
+// Sums of image, dark and (image − dark)² over the samples of one exposure.
+struct DarkCheck {
+  double n = 0, sum_image = 0, sum_dark = 0, sum_diff2 = 0;
+  void add(const Image& image, const Image& dark) {
+    for (std::size_t i = 0; i < image.data.size(); ++i) {
+      const double v = image.data[i], d = dark.data[i];
+      sum_image += v;
+      sum_dark += d;
+      sum_diff2 += (v - d) * (v - d);
+    }
+    n += static_cast<double>(image.data.size());
+  }
+};
+
+void check_dark_not_brighter(const BracketFile& f, const DarkCheck& c) {
+  if (f.dark.empty() || c.n < 2) return;
+  const double mean_image = c.sum_image / c.n, mean_dark = c.sum_dark / c.n;
+  const double mean_diff = mean_image - mean_dark;
+  const double var_diff = std::max(0.0, (c.sum_diff2 - c.n * mean_diff * mean_diff) / (c.n - 1.0));
+  const double std_error = std::sqrt(var_diff / c.n);
+  if (!(mean_dark - mean_image > 3.0 * std_error)) return;
+  const std::string what =
+      "the dark frame " + f.dark.front().string() +
+      (f.dark.size() > 1 ? " (mean of " + std::to_string(f.dark.size()) + " frames)" : "") +
+      " is brighter on average (" + std::to_string(mean_dark) + " DN) than its image " + f.path.string() +
+      " (" + std::to_string(mean_image) + " DN): were the image and its dark frame swapped?";
+  if (f.origin_file.empty()) throw InputError(f.dark.front().string(), 0, "dark", what);
+  throw InputError(f.origin_file, f.origin_line, f.origin_field, what);
+}
+
 void count_flags(HdrResult& r) {
   r.saturated_count = r.underexposed_count = 0;
   for (std::uint8_t f : r.flags) {
@@ -236,6 +266,7 @@ HdrResult merge_linear_files(const std::vector<BracketFile>& files, const HdrOpt
   const int chunk = band_readable ? std::max(1, chunk_rows) : band;
 
   HdrResult result;
+  std::vector<DarkCheck> dark_checks(files.size());
   for (int y0 = read.row_begin; y0 < row_end; y0 += chunk) {
     const int y1 = std::min(y0 + chunk, row_end);
     std::vector<Image> images(files.size()), darks(files.size());
@@ -251,6 +282,7 @@ HdrResult merge_linear_files(const std::vector<BracketFile>& files, const HdrOpt
         darks[k] = read_dark_frames(files[k].dark, ro);
         frames[k].dark = &darks[k];
         frames[k].dark_frame_count = static_cast<int>(files[k].dark.size());
+        if (darks[k].same_shape(images[k])) dark_checks[k].add(images[k], darks[k]);
       }
     }
     const Bracket b = validate(frames, options);
@@ -259,6 +291,7 @@ HdrResult merge_linear_files(const std::vector<BracketFile>& files, const HdrOpt
     }
     merge_rows(frames, b, options, result, y0 - read.row_begin);
   }
+  for (std::size_t k = 0; k < files.size(); ++k) check_dark_not_brighter(files[k], dark_checks[k]);
   count_flags(result);
   return result;
 }

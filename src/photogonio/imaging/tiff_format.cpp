@@ -1,6 +1,7 @@
 #include "photogonio/imaging/tiff_format.h"
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -205,6 +206,19 @@ double first_value(Reader& r, const Entry& e) {
   return v[0];
 }
 
+// A tag's first value as an int in [lo, hi] (the file's value is never cast unchecked).
+int int_value(Reader& r, const Entry& e, const char* name, double lo, double hi) {
+  const double v = first_value(r, e);
+  if (!(v >= lo && v <= hi) || v != std::floor(v))
+    r.fail(std::string("TIFF tag ") + name + " (" + std::to_string(e.tag) + ") is " + std::to_string(v) +
+           ", outside [" + std::to_string(static_cast<long long>(lo)) + ", " +
+           std::to_string(static_cast<long long>(hi)) + "]");
+  return static_cast<int>(v);
+}
+
+constexpr double kMaxDimension = 1 << 20;  // pixels per side
+constexpr double kMaxIntTag = std::numeric_limits<int>::max();
+
 std::string ascii(Reader& r, const Entry& e) {
   std::string s(e.count, '\0');
   if (e.count) r.read(e.value_offset, s.data(), e.count);
@@ -239,37 +253,37 @@ TiffLayout parse_tiff(const fs::path& path) {
   for (const Entry& e : ifd) {
     switch (e.tag) {
       case kImageWidth:
-        t.width = static_cast<int>(first_value(r, e));
+        t.width = int_value(r, e, "ImageWidth", 1, kMaxDimension);
         break;
       case kImageLength:
-        t.height = static_cast<int>(first_value(r, e));
+        t.height = int_value(r, e, "ImageLength", 1, kMaxDimension);
         break;
       case kBitsPerSample:
         bits = values(r, e);
         break;
       case kCompression:
-        t.compression = static_cast<int>(first_value(r, e));
+        t.compression = int_value(r, e, "Compression", 0, kMaxIntTag);
         break;
       case kPhotometric:
-        t.photometric = static_cast<int>(first_value(r, e));
+        t.photometric = int_value(r, e, "PhotometricInterpretation", 0, kMaxIntTag);
         break;
       case kSamplesPerPixel:
-        t.channels = static_cast<int>(first_value(r, e));
+        t.channels = int_value(r, e, "SamplesPerPixel", 1, 1024);
         break;
       case kRowsPerStrip:
-        t.rows_per_strip = static_cast<int>(std::min(first_value(r, e), 1e9));
+        t.rows_per_strip = static_cast<int>(std::clamp(first_value(r, e), 0.0, 1e9));
         break;
       case kPlanarConfig:
-        t.planar = static_cast<int>(first_value(r, e));
+        t.planar = int_value(r, e, "PlanarConfiguration", 0, kMaxIntTag);
         break;
       case kSampleFormat:
-        t.sample_format = static_cast<int>(first_value(r, e));
+        t.sample_format = int_value(r, e, "SampleFormat", 0, kMaxIntTag);
         break;
       case kStripOffsets:
-        for (double v : values(r, e)) t.strip_offsets.push_back(static_cast<std::uint64_t>(v));
+        for (double v : values(r, e)) t.strip_offsets.push_back(static_cast<std::uint64_t>(std::max(v, 0.0)));
         break;
       case kStripByteCounts:
-        for (double v : values(r, e)) t.strip_bytes.push_back(static_cast<std::uint64_t>(v));
+        for (double v : values(r, e)) t.strip_bytes.push_back(static_cast<std::uint64_t>(std::max(v, 0.0)));
         break;
       case kExposureTime:
         t.exposure_s = first_value(r, e);
@@ -278,7 +292,7 @@ TiffLayout parse_tiff(const fs::path& path) {
         t.iso = first_value(r, e);
         break;
       case kExifIfd:
-        exif = static_cast<std::uint64_t>(first_value(r, e));
+        exif = static_cast<std::uint64_t>(std::clamp(first_value(r, e), 0.0, 4294967295.0));
         break;
       case kImageDescription: {
         const auto j = nlohmann::json::parse(ascii(r, e), nullptr, false);
@@ -307,7 +321,8 @@ TiffLayout parse_tiff(const fs::path& path) {
   }
   if (t.channels == 0) t.channels = 1;
   if (t.width <= 0 || t.height <= 0) r.fail("TIFF without a valid ImageWidth/ImageLength");
-  if (!bits.empty() && std::all_of(bits.begin(), bits.end(), [&](double b) { return b == bits[0]; }))
+  if (!bits.empty() && std::all_of(bits.begin(), bits.end(), [&](double b) { return b == bits[0]; }) &&
+      bits[0] >= 1 && bits[0] <= 64 && bits[0] == std::floor(bits[0]))
     t.bits = static_cast<int>(bits[0]);
   else if (bits.empty())
     t.bits = 1;
@@ -322,6 +337,16 @@ TiffLayout parse_tiff(const fs::path& path) {
       r.fail("the file is cut short (truncated): image data ends at byte " +
              std::to_string(t.strip_offsets[s] + t.strip_bytes[s]) + " but the file has " +
              std::to_string(r.size()) + " bytes");
+  // 9..15 significant bits stored in 16-bit samples (strips of 2 bytes per sample, as cameras
+  // write 12- and 14-bit data): read as 16-bit, each code checked against 2^bits − 1.
+  if (t.bits > 8 && t.bits < 16 && t.compression == 1 && !t.strip_bytes.empty()) {
+    std::uint64_t total = 0;
+    for (std::uint64_t b : t.strip_bytes) total += b;
+    if (total == std::uint64_t(t.width) * t.height * t.channels * 2) {
+      t.significant_bits = t.bits;
+      t.bits = 16;
+    }
+  }
   const std::uint64_t row_bytes = std::uint64_t(t.width) * t.channels * (t.bits / 8);
   const std::size_t strips_needed =
       static_cast<std::size_t>((t.height + t.rows_per_strip - 1) / t.rows_per_strip);
@@ -345,7 +370,9 @@ ImageMeta tiff_meta(const fs::path& path, const TiffLayout& t, const ReadOptions
   m.black_level_dn = std::isfinite(o.black_level_dn)   ? o.black_level_dn
                      : std::isfinite(t.black_level_dn) ? t.black_level_dn
                                                        : 0.0;
-  const double full_scale = t.bits == 8 ? 255.0 : 65535.0;
+  const double full_scale = t.bits == 8              ? 255.0
+                            : t.significant_bits > 0 ? std::ldexp(1.0, t.significant_bits) - 1.0
+                                                     : 65535.0;
   m.white_level_dn = std::isfinite(o.white_level_dn)   ? o.white_level_dn
                      : std::isfinite(t.white_level_dn) ? t.white_level_dn
                                                        : full_scale;
@@ -384,6 +411,9 @@ Image read_tiff_band(const fs::path& path, const TiffLayout& t, const ReadOption
   const int fd = ::open(path.c_str(), O_RDONLY);
   if (fd < 0) throw InputError(path.string(), 0, "", "cannot open the image file");
   constexpr int kBlockRows = 64;
+  const std::uint16_t max_code =
+      t.significant_bits > 0 ? static_cast<std::uint16_t>((1u << t.significant_bits) - 1u) : 65535;
+  std::atomic<int> bad_row{-1};
   std::vector<unsigned char> buf(row_bytes * kBlockRows);
   try {
     for (int y0 = o.row_begin; y0 < row_end;) {
@@ -405,21 +435,38 @@ Image read_tiff_band(const fs::path& path, const TiffLayout& t, const ReadOption
           float* dst = img.row(y - o.row_begin);
           if (bytes_per == 1) {
             for (std::size_t i = 0; i < n; ++i) dst[i] = static_cast<float>(src[i]) - black;
-          } else if (!swap) {
+          } else {
+            std::uint16_t largest = 0;
             for (std::size_t i = 0; i < n; ++i) {
               std::uint16_t v;
               std::memcpy(&v, src + 2 * i, 2);
+              if (swap) v = static_cast<std::uint16_t>(v << 8 | v >> 8);
+              largest = std::max(largest, v);
               dst[i] = static_cast<float>(v) - black;
             }
-          } else {
-            for (std::size_t i = 0; i < n; ++i) {
-              std::uint16_t v;
-              std::memcpy(&v, src + 2 * i, 2);
-              dst[i] = static_cast<float>(static_cast<std::uint16_t>(v << 8 | v >> 8)) - black;
+            if (largest > max_code) {  // keep the first such row
+              int seen = bad_row.load();
+              while ((seen < 0 || y < seen) && !bad_row.compare_exchange_weak(seen, y)) {
+              }
             }
           }
         }
       });
+      if (const int y = bad_row.load(); y >= 0) {
+        std::uint16_t largest = 0;
+        const unsigned char* src = buf.data() + row_bytes * static_cast<std::size_t>(y - y0);
+        for (std::size_t i = 0; i < n; ++i) {
+          std::uint16_t v;
+          std::memcpy(&v, src + 2 * i, 2);
+          if (swap) v = static_cast<std::uint16_t>(v << 8 | v >> 8);
+          largest = std::max(largest, v);
+        }
+        throw InputError(path.string(), 0, "BitsPerSample",
+                         "the TIFF tags contradict the data: BitsPerSample is " +
+                             std::to_string(t.significant_bits) + " (codes up to " +
+                             std::to_string(max_code) + ") but row " + std::to_string(y) +
+                             " holds the code " + std::to_string(largest));
+      }
       y0 = y1;
     }
   } catch (...) {

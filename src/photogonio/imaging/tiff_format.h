@@ -15,6 +15,9 @@ namespace photogonio::imaging::detail {
 struct TiffLayout {
   int width = 0, height = 0, channels = 0;
   int bits = 0;  // bits per sample (all samples alike), 0 if they differ
+  // 9..15 when BitsPerSample says so for data stored in 16-bit samples (then bits = 16);
+  // 0 otherwise. A code above 2^significant_bits − 1 is an InputError when read.
+  int significant_bits = 0;
   bool big_endian = false;
   int compression = 1, photometric = 1, planar = 1, sample_format = 1;
   int rows_per_strip = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "photogonio/core/csv.h"
 #include "photogonio/core/error.h"
 #include "photogonio/core/provenance.h"
 #include "photogonio/core/units.h"
@@ -87,7 +88,11 @@ struct MergedStrip {
 MergedStrip merged_strip(const LightCapture& cap, const Manifest& m, const RowBand& rows, int column_begin,
                          int column_end, int stride, const ExtractOptions& options) {
   std::vector<imaging::BracketFile> files;
-  for (const auto& im : cap.images) files.push_back({im.file, im.exposure_s, im.dark});
+  for (std::size_t k = 0; k < cap.images.size(); ++k) {
+    const auto& im = cap.images[k];
+    files.push_back({im.file, im.exposure_s, im.dark, m.path.string(), im.line,
+                     "lights[" + cap.id + "].images[" + std::to_string(k) + "].dark"});
+  }
   imaging::HdrOptions h;
   h.noise.gain_e_per_dn = m.sensor.gain_e_per_dn;
   h.noise.read_noise_dn = m.sensor.read_noise_dn;
@@ -132,6 +137,15 @@ void check_images(const LightCapture& cap, const Manifest& m, std::size_t channe
     if (!(im.exposure_s > 0.0) && !(h.meta.exposure_s > 0.0))
       throw InputError(im.file.string(), 0, field + ".exposure_s",
                        "missing: the file records no exposure time; give exposure_s in the manifest");
+    const double recorded_s = h.meta.exposure_s;
+    if (im.exposure_s > 0.0 && recorded_s > 0.0 && !im.exposure_override &&
+        std::abs(im.exposure_s - recorded_s) > kExposureTolerance * recorded_s)
+      throw InputError(m.path.string(), im.line, field + ".exposure_s",
+                       "exposure_s = " + format_number(im.exposure_s) + " s contradicts the exposure " +
+                           format_number(recorded_s) + " s that " + im.file.string() + " records (off by " +
+                           format_number(100.0 * std::abs(im.exposure_s - recorded_s) / recorded_s) +
+                           " %, more than " + format_number(100.0 * kExposureTolerance) +
+                           " %); set exposure_override = true if the file is wrong");
     if (names && names->empty()) {
       *names = h.meta.channel_names;
       if (names->size() != static_cast<std::size_t>(h.channels)) {
@@ -331,6 +345,11 @@ SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSum
         }
       }
     }
+    if (lit_columns == 0)
+      throw ComputeError("extract: light '" + cap.id + "' (theta_deg = " + format_number(light.theta_deg) +
+                         " in " + m.setup_source +
+                         ") lights none of the sample strip's columns the camera sees (it is behind the "
+                         "cylinder): none of its samples could be measured");
     if (lit_columns > 0 && saturated_columns == lit_columns)
       throw InputError(
           cap.images.front().file.string(), 0, "lights[" + cap.id + "].images",

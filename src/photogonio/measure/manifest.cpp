@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -10,6 +11,7 @@
 #include "photogonio/colour/illuminant.h"
 #include "photogonio/core/csv.h"
 #include "photogonio/core/error.h"
+#include "photogonio/core/input_file.h"
 
 namespace photogonio::measure {
 namespace fs = std::filesystem;
@@ -72,6 +74,9 @@ class Fields {
     }
     auto i = n->value_exact<int64_t>();
     if (!i) fail(key, "must be an integer");
+    if (*i < std::numeric_limits<int>::min() || *i > std::numeric_limits<int>::max())
+      fail(key, std::to_string(*i) + " is out of range (at most " +
+                    std::to_string(std::numeric_limits<int>::max()) + ")");
     return static_cast<int>(*i);
   }
   std::string string(const std::string& key, std::optional<std::string> fallback = std::nullopt) const {
@@ -129,6 +134,13 @@ fs::path resolve(const fs::path& dir, const std::string& p) {
   return path.is_absolute() ? path : dir / path;
 }
 
+// Two names of one file give the same key (the canonical path: links and "./" resolved).
+std::string same_file_key(const fs::path& p) {
+  std::error_code ec;
+  const fs::path c = fs::weakly_canonical(p, ec);
+  return ec ? fs::absolute(p).lexically_normal().string() : c.string();
+}
+
 fs::path existing_file(const Fields& f, const std::string& key, const fs::path& dir,
                        const std::string& value) {
   const fs::path p = resolve(dir, value);
@@ -140,8 +152,11 @@ RowBand row_band(const Fields& f, const std::string& key, int height) {
   const auto v = f.numbers(key);
   if (v.size() != 2 || v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]))
     f.fail(key, "must be [first_row, end_row) as two integers");
+  if (v[0] < 0 || v[1] <= v[0]) f.fail(key, "must be [first, end) with 0 <= first < end");
+  if (v[1] > height)
+    f.fail(key, "rows [" + format_number(v[0]) + ", " + format_number(v[1]) +
+                    ") are outside the image (height " + std::to_string(height) + " rows)");
   RowBand b{static_cast<int>(v[0]), static_cast<int>(v[1])};
-  if (b.begin < 0 || b.end <= b.begin) f.fail(key, "must be [first, end) with 0 <= first < end");
   if (b.end > height)
     f.fail(key, "rows [" + std::to_string(b.begin) + ", " + std::to_string(b.end) +
                     ") are outside the image (height " + std::to_string(height) + " rows)");
@@ -275,11 +290,7 @@ std::vector<fs::path> Manifest::input_files() const {
 }
 
 Manifest load_manifest(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, "", "cannot open the manifest");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_manifest(ss.str(), path);
+  return parse_manifest(read_input_file(path, "a capture manifest (TOML)"), path);
 }
 
 Manifest parse_manifest(const std::string& text, const fs::path& path) {
@@ -396,6 +407,7 @@ Manifest parse_manifest(const std::string& text, const fs::path& path) {
   const toml::array* lights = root.get_as<toml::array>("lights");
   if (!lights || lights->empty()) f.fail("lights", "missing: one [[lights]] table per light");
   std::set<std::string> seen;
+  std::map<std::string, std::string> images_seen;  // same_file_key -> where it was listed
   for (std::size_t li = 0; li < lights->size(); ++li) {
     const toml::table* lt = lights->get(li)->as_table();
     const std::string prefix = "lights[" + std::to_string(li) + "].";
@@ -419,10 +431,20 @@ Manifest parse_manifest(const std::string& text, const fs::path& path) {
       const std::string ip = prefix + "images[" + std::to_string(k) + "].";
       if (!it) throw InputError(src, 0, ip, "must be a table");
       Fields e(*it, src, ip);
-      e.allow_only({"file", "exposure_s", "dark"});
+      e.allow_only({"file", "exposure_s", "exposure_override", "dark"});
       ExposureImage im;
       im.file = existing_file(e, "file", m.dir, e.string("file"));
+      im.line = static_cast<long>(e.node(e.has("exposure_s") ? "exposure_s" : "file")->source().begin.line);
+      const std::string key = same_file_key(im.file);
+      if (const auto it = images_seen.find(key); it != images_seen.end())
+        e.fail("file", "the image " + im.file.string() + " is listed twice (also " + it->second +
+                           "): one picture cannot be two exposures");
+      images_seen.emplace(key,
+                          "line " + std::to_string(e.node("file")->source().begin.line) + ", " + ip + "file");
       if (e.has("exposure_s")) im.exposure_s = e.positive("exposure_s");
+      im.exposure_override = e.boolean("exposure_override", false);
+      if (im.exposure_override && !e.has("exposure_s"))
+        e.fail("exposure_override", "needs exposure_s (the exposure that replaces the file's)");
       if (e.has("dark")) {
         im.dark = dark_list(e, "dark", m.dir);
       } else if (light_dark) {
@@ -430,6 +452,13 @@ Manifest parse_manifest(const std::string& text, const fs::path& path) {
       } else {
         e.fail("dark", "missing: the image's dark frames (a file or list; [] when none were taken)");
       }
+      for (const auto& d : im.dark)
+        if (same_file_key(d) == key) {
+          if (e.has("dark"))
+            e.fail("dark", "the image " + im.file.string() + " is given as its own dark frame");
+          l.fail("dark",
+                 "the image " + im.file.string() + " (" + ip + "file) is given as its own dark frame");
+        }
       cap.images.push_back(std::move(im));
     }
     m.lights.push_back(std::move(cap));

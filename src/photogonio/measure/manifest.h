@@ -26,8 +26,16 @@ namespace photogonio::measure {
 struct ExposureImage {
   std::filesystem::path file;
   double exposure_s = std::numeric_limits<double>::quiet_NaN();  // NaN: from the file's metadata
-  std::vector<std::filesystem::path> dark;                       // averaged; may be empty
+  // true: exposure_s is right and the exposure the file records is wrong (otherwise the two
+  // must agree within kExposureTolerance).
+  bool exposure_override = false;
+  std::vector<std::filesystem::path> dark;  // averaged; may be empty
+  long line = 0;                            // the manifest line of its exposure_s (else its file)
 };
+
+// A stated exposure_s and the file's recorded exposure disagreeing by more than this fraction
+// of the file's value is an error unless exposure_override = true.
+inline constexpr double kExposureTolerance = 0.01;
 
 struct LightCapture {
   std::string id;  // a light of the setup
