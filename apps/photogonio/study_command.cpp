@@ -28,12 +28,13 @@ const photogonio::cli::CommandSpec study_command{
       auto a = std::make_shared<StudyArgs>();
       cmd.add_option("samples", a->samples, "SampleTable CSV").required();
       cmd.add_option("--models", a->models, "comma-separated model names").capture_default_str();
-      cmd.add_option("--costs", a->costs, "comma-separated costs: " + fit::cost_names_list()).capture_default_str();
+      cmd.add_option("--costs", a->costs, "comma-separated costs: " + fit::cost_names_list())
+          .capture_default_str();
       cmd.add_option("--optimizers", a->optimizers, "comma-separated optimisers").capture_default_str();
       cmd.add_option("--seeds", a->seeds, "comma-separated seeds").capture_default_str();
       cmd.add_option("--lights", a->lights, "the lights to combine (default: all)");
       cmd.add_option("--matrix", a->matrix, "M.json (camera → XYZ) for ΔE_u'v' and ΔE00");
-      cmd.add_option("--threads", a->threads, "worker threads (0: all cores)");
+      cmd.add_option("--threads", a->threads, "worker threads (0: all cores)").at_least(0);
       a->opt.add(cmd, false);
       cli::add_out_option(cmd, a->common, "the study directory (resumed when it holds the same study)");
       cli::add_force_option(cmd, a->common);
@@ -48,8 +49,10 @@ const photogonio::cli::CommandSpec study_command{
         for (const auto& k : cli::split_list(a->optimizers)) o.optimizers.push_back(fit::parse_optimizer(k));
         o.seeds.clear();
         for (const auto& s : cli::split_list(a->seeds)) {
+          std::size_t used = 0;
           try {
-            o.seeds.push_back(std::stoull(s));
+            if (s.find_first_not_of("0123456789") != std::string::npos) throw std::invalid_argument(s);
+            o.seeds.push_back(std::stoull(s, &used));
           } catch (const std::exception&) {
             throw InputError("--seeds: '" + s + "' is not a non-negative integer");
           }

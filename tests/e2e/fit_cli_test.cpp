@@ -174,6 +174,37 @@ TEST_F(FitCli, StudyFitsEverySubsetAndResumes) {
   EXPECT_EQ(read_text(out / "results.csv"), results_before);
 }
 
+TEST_F(FitCli, StudyOfADifferentTableStartsOverOnlyWithForce) {
+  const fs::path out = dir_ / "study-identity";
+  const std::string options = " --models lambert --costs m2 --threads 2 --out " + q(out) + " --quiet";
+  auto r = test::run_cli("study " + q(dir_ / "samples.csv") + options);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string results_before = read_text(out / "results.csv");
+  // Another table with the same lights: the samples without their last row (its sidecar's row
+  // count updated).
+  std::string csv = read_text(dir_ / "samples.csv");
+  csv.erase(csv.rfind('\n', csv.size() - 2) + 1);
+  std::ofstream(dir_ / "fewer.csv") << csv;
+  nlohmann::json sidecar = read_json(dir_ / "samples.csv.json");
+  sidecar["rows"] = sidecar["rows"].get<int>() - 1;
+  std::ofstream(dir_ / "fewer.csv.json") << sidecar.dump();
+  r = test::run_cli("study " + q(dir_ / "fewer.csv") + options);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("a different SampleTable"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
+  EXPECT_EQ(read_text(out / "results.csv"), results_before);  // the old study is untouched
+  // With --force it starts over: every fit is run again (none "done before").
+  r = test::run_cli("study " + q(dir_ / "fewer.csv") + " --models lambert --costs m2 --threads 2 --out " +
+                    q(out) + " --force");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("(0 done before, 7 now)"), std::string::npos) << r.out;
+  // And the same table again resumes it.
+  r = test::run_cli("study " + q(dir_ / "fewer.csv") + " --models lambert --costs m2 --threads 2 --out " +
+                    q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("(7 done before, 0 now)"), std::string::npos) << r.out;
+}
+
 TEST_F(FitCli, RunWritesSamplesFitsSummaryPlotsAndReport) {
   const fs::path out = dir_ / "run";
   auto r = test::run_cli("run " + q(dir_ / "cap" / "manifest.toml") + " --models ward,lambert --out " +

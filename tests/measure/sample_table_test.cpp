@@ -2,6 +2,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -10,6 +12,7 @@
 
 #include "photogonio/core/error.h"
 #include "photogonio/core/units.h"
+#include "photogonio/measure/content_hash.h"
 #include "photogonio/measure/sample_table.h"
 #include "support/test_support.h"
 
@@ -183,6 +186,59 @@ TEST(SampleTable, CsvAndSidecarRoundTripExactly) {
   EXPECT_EQ(meta["units"]["values"], "1 (radiance factor)");
   // f_r = β/π [PaperVI, Eq 3].
   EXPECT_DOUBLE_EQ(r.brdf(0, 0), 0.9 / kPi);
+}
+
+TEST(SampleTable, ContentHashFollowsTheRowsNotTheMetadata) {
+  const auto dir = test::temp_dir("sampletable-hash");
+  const auto t = two_sample_table();
+  const std::string h = content_hash(t);
+  EXPECT_EQ(h.rfind("fnv1a64:", 0), 0u);
+  EXPECT_EQ(h.size(), 8u + 16u);
+  // The empty table: FNV-1a 64 of "radiance_factor" then the separator byte 0x1f, computed here.
+  {
+    std::uint64_t x = 14695981039346656037ull;
+    for (const char c : std::string("radiance_factor") + '\x1f') {
+      x ^= static_cast<unsigned char>(c);
+      x *= 1099511628211ull;
+    }
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(x));
+    EXPECT_EQ(content_hash(SampleTable{}), std::string("fnv1a64:") + hex);
+  }
+  write_sample_table(t, dir / "s.csv");
+  EXPECT_EQ(content_hash(read_sample_table(dir / "s.csv")), h);  // read back: the same content
+  SampleTable other = t;
+  other.metadata["note"] = "metadata is not content";
+  EXPECT_EQ(content_hash(other), h);
+  Sample s = t.row(1);
+  s.beta[1] = std::nextafter(s.beta[1], 1.0);  // one value, one ulp
+  SampleTable changed = t.select({0});
+  changed.append(s);
+  EXPECT_NE(content_hash(changed), h);
+  EXPECT_NE(content_hash(t.select({0})), h);
+}
+
+TEST(SampleTable, ATableCutShortIsRefused) {
+  const auto dir = test::temp_dir("sampletable-cut");
+  write_sample_table(two_sample_table(), dir / "s.csv");
+  const std::string text = test::read_text(dir / "s.csv");
+  // Cut inside the last number: the last line has no line end.
+  std::ofstream(dir / "s.csv", std::ios::binary | std::ios::trunc) << text.substr(0, text.size() - 3);
+  try {
+    (void)read_sample_table(dir / "s.csv");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cut short"), std::string::npos) << e.what();
+  }
+  // Cut at a line end: the sidecar's row count says so.
+  std::ofstream(dir / "s.csv", std::ios::binary | std::ios::trunc)
+      << text.substr(0, text.rfind('\n', text.size() - 2) + 1);
+  try {
+    (void)read_sample_table(dir / "s.csv");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has 1 rows but its sidecar"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SampleTable, HeaderStartsWithTheIssueColumns) {

@@ -19,6 +19,7 @@
 #include "photogonio/core/error.h"
 #include "photogonio/core/output.h"
 #include "photogonio/core/provenance.h"
+#include "photogonio/measure/content_hash.h"
 
 namespace photogonio::fit {
 
@@ -187,7 +188,10 @@ StudyResult run_study(const measure::SampleTable& table, const StudyOptions& o, 
   const auto lights = o.lights.empty() ? table.light_ids() : o.lights;
   StudyOptions opts = o;
   opts.lights = lights;
-  const nlohmann::json config = study_config_json(opts);
+  nlohmann::json config = study_config_json(opts);
+  // The study's identity: its options and its input (a different table is a different study).
+  const std::string table_hash = measure::content_hash(table);
+  config["samples_content_hash"] = table_hash;
   const auto cols = header(table.channels);
 
   // One study at a time in `dir`: a second one fails instead of interleaving its lines.
@@ -198,8 +202,25 @@ StudyResult run_study(const measure::SampleTable& table, const StudyOptions& o, 
     if (!fs::is_directory(dir)) throw InputError(dir.string() + ": exists and is not a directory");
     const bool has_config = fs::exists(res.config_json);
     bool same = false;
-    if (has_config) same = read_json_file(res.config_json)["config"] == config;
+    nlohmann::json old_config;
+    if (has_config) {
+      old_config = read_json_file(res.config_json)["config"];
+      same = old_config == config;
+    }
     if (!same) {
+      if (!force && has_config && old_config.is_object()) {
+        nlohmann::json old_options = old_config, options = config;
+        old_options.erase("samples_content_hash");
+        options.erase("samples_content_hash");
+        if (old_options == options) {
+          const auto old_hash = old_config.value("samples_content_hash", std::string("not recorded"));
+          throw InputError(dir.string() +
+                           ": holds this study of a different SampleTable (its table's content "
+                           "hash is " +
+                           old_hash + ", this table's " + table_hash +
+                           "); use --force to start over on this table, or another --out");
+        }
+      }
       if (!force && (has_config || !fs::is_empty(dir)))
         throw InputError(dir.string() + ": holds " + (has_config ? "a different study" : "other files") +
                          " (use --force to start this study afresh)");

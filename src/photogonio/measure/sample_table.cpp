@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <set>
 
@@ -11,6 +12,7 @@
 #include "photogonio/core/provenance.h"
 #include "photogonio/core/units.h"
 #include "photogonio/core/version.h"
+#include "photogonio/measure/content_hash.h"
 
 namespace photogonio::measure {
 
@@ -329,6 +331,20 @@ void parse_field(const CsvTable& csv, std::size_t r, std::size_t col, std::uint3
 }  // namespace
 
 SampleTable read_sample_table(const fs::path& csv_path) {
+  // The writer ends every line with a newline: a table whose last line has none was cut short
+  // (possibly inside its last number). (What is not a regular file, read_csv refuses.)
+  if (std::error_code ec; fs::is_regular_file(csv_path, ec)) {
+    std::ifstream in(csv_path, std::ios::binary | std::ios::ate);
+    const auto size = static_cast<std::streamoff>(in.tellg());
+    char last = '\n';
+    if (size > 0) {
+      in.seekg(size - 1);
+      in.get(last);
+    }
+    if (last != '\n')
+      throw InputError(csv_path.string(), 0, "",
+                       "the last line has no line end: the table was cut short (truncated)");
+  }
   CsvTable csv = read_csv(csv_path);
   const std::string src = csv_path.string();
   csv.source = src;
@@ -340,7 +356,11 @@ SampleTable read_sample_table(const fs::path& csv_path) {
   const fs::path sidecar = csv_path.string() + ".json";
   if (fs::exists(sidecar)) {
     t.metadata = read_json_file(sidecar);
-    if (t.metadata.contains("quantity")) t.quantity = t.metadata["quantity"].get<std::string>();
+    if (t.metadata.contains("quantity")) {
+      if (!t.metadata["quantity"].is_string())
+        throw InputError(sidecar.string(), 0, "quantity", "must be \"radiance_factor\" or \"brdf\"");
+      t.quantity = t.metadata["quantity"].get<std::string>();
+    }
   }
   // Channels: beta_<ch> (or f_<ch>) / u_beta_<ch> pairs after the leading columns, up to flags.
   std::size_t c = kLeadingColumns.size();
@@ -385,6 +405,12 @@ SampleTable read_sample_table(const fs::path& csv_path) {
 #undef PHOTOGONIO_SAMPLE_TRAILING_INDEX
 
   const std::size_t n = csv.row_count();
+  if (t.metadata.is_object() && t.metadata.contains("rows") && t.metadata["rows"].is_number_unsigned() &&
+      t.metadata["rows"].get<std::size_t>() != n)
+    throw InputError(src, 0, "",
+                     "has " + std::to_string(n) + " rows but its sidecar " + sidecar.string() + " says " +
+                         std::to_string(t.metadata["rows"].get<std::size_t>()) +
+                         ": the table was cut short or the two files are from different runs");
   t.reserve(n);
   Sample s;
   s.beta.resize(nc);
@@ -406,6 +432,35 @@ SampleTable read_sample_table(const fs::path& csv_path) {
     t.append(s);
   }
   return t;
+}
+
+std::string content_hash(const SampleTable& t) {
+  // FNV-1a, 64 bit (offset basis 14695981039346656037, prime 1099511628211).
+  std::uint64_t h = 14695981039346656037ull;
+  const auto add = [&](const std::string& field) {
+    for (const char ch : field) {
+      h ^= static_cast<unsigned char>(ch);
+      h *= 1099511628211ull;
+    }
+    h ^= 0x1fu;  // a separator no field holds, so ("ab","c") and ("a","bc") differ
+    h *= 1099511628211ull;
+  };
+  add(t.quantity);
+  for (const auto& ch : t.channels) add(ch);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+#define PHOTOGONIO_SAMPLE_HASH(type, member, csv_name, unit, rule, required, fallback) \
+  add(format_field(t.member[i]));
+    PHOTOGONIO_SAMPLE_LEADING_COLUMNS(PHOTOGONIO_SAMPLE_HASH)
+    for (std::size_t c = 0; c < t.channels.size(); ++c) {
+      add(format_number(t.beta(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c))));
+      add(format_number(t.u_beta(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c))));
+    }
+    PHOTOGONIO_SAMPLE_TRAILING_COLUMNS(PHOTOGONIO_SAMPLE_HASH)
+#undef PHOTOGONIO_SAMPLE_HASH
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return std::string("fnv1a64:") + hex;
 }
 
 void write_sample_table(const SampleTable& t, const fs::path& csv_path) {
@@ -441,6 +496,7 @@ void write_sample_table(const SampleTable& t, const fs::path& csv_path) {
   nlohmann::json meta = t.metadata;
   meta["quantity"] = t.quantity;
   meta["channels"] = t.channels;
+  meta["rows"] = t.size();
   // The units of the angle and direction columns (sample.h), then of the channel values.
   nlohmann::json units = nlohmann::json::object();
   for (const std::string& unit : kColumnUnits) {
