@@ -42,7 +42,9 @@ const photogonio::cli::CommandSpec calibrate_sensitivity_command{
       cmd.add_option("--method", a->method,
                      "nnls (bandwidth-aware, default) | peak (the thesis's Paper II Eq 4)")
           .capture_default_str();
-      cmd.add_option("--step", a->step_nm, "nnls: wavelength step of the estimate, nm").capture_default_str();
+      cmd.add_option("--step", a->step_nm, "nnls: wavelength step of the estimate, nm")
+          .capture_default_str()
+          .positive();
       cmd.add_option("--smoothing", a->smoothing,
                      "nnls: relative smoothing weight (<= 0: generalised cross-validation)")
           .capture_default_str();

@@ -48,7 +48,8 @@ const photogonio::cli::CommandSpec calibrate_ruler_command{
                      "with --refine: where to write the refined setup "
                      "(default: CAL without .json + _setup.toml)");
       cmd.add_option("--min-depth", a->min_depth, "a tick darkens the paper by at least this fraction")
-          .capture_default_str();
+          .capture_default_str()
+          .in_range(0, 1);
       cli::add_out_option(cmd, a->common, "CAL.json");
       cli::add_force_option(cmd, a->common);
       cli::add_quiet_option(cmd, a->common);

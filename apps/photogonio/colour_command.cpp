@@ -164,7 +164,9 @@ const photogonio::cli::CommandSpec colour_checker_command{
           .capture_default_str();
       cmd.add_flag("--white-exact", a->white_exact,
                    "built-in simulation: M̂ maps the illuminant's white exactly");
-      cmd.add_option("--bin-width", a->bin_width, "histogram bin width (ΔE units)").capture_default_str();
+      cmd.add_option("--bin-width", a->bin_width, "histogram bin width (ΔE units)")
+          .capture_default_str()
+          .positive();
       cmd.add_flag("--no-plot", a->no_plot, "do not draw histogram.png");
       cli::add_out_option(cmd, a->common,
                           "output directory (patches.csv, summary.json, histogram.csv, histogram.png)");

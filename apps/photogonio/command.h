@@ -26,6 +26,11 @@ class Option {
   Option& delimiter(char separator);
   // A vector option takes between `min` and `max` values.
   Option& expected(int min, int max);
+  // A value (each value of a vector option) below `min`, or outside [min, max], is a usage
+  // error (exit 2) naming the option.
+  Option& at_least(double min);
+  Option& positive();  // > 0
+  Option& in_range(double min, double max);
   // Giving both this option and `other` is a usage error.
   Option& excludes(const Option& other);
   // After the parse: how often the option was given, and its name ("--rows").
@@ -40,7 +45,9 @@ class Option {
 class Command {
  public:
   explicit Command(CLI::App& app) : app_(&app) {}
-  // A name without a leading '-' is a positional; "--name,-n" an option.
+  // A name without a leading '-' is a positional; "--name,-n" an option. A number option
+  // (double, or each value of a vector of doubles) must be finite: "nan" and "inf" are usage
+  // errors.
   Option add_option(const std::string& name, std::string& value, const std::string& description);
   Option add_option(const std::string& name, double& value, const std::string& description);
   Option add_option(const std::string& name, int& value, const std::string& description);

@@ -41,7 +41,8 @@ const photogonio::cli::CommandSpec compare_command{
       cmd.add_option("--quantity", a->quantity,
                      "radiance_factor | brdf | flux_ratio (overrides the file's comment)");
       cmd.add_option("--detector-solid-angle-sr", a->omega_sr,
-                     "ω_r of a flux_ratio table (overrides the file's comment)");
+                     "ω_r of a flux_ratio table (overrides the file's comment)")
+          .at_least(0);
       cmd.add_option("--interpolation", a->interpolation, "spline | pchip | linear").capture_default_str();
       cmd.add_option("--coordinate", a->coordinate,
                      "specular | absolute: the reflection coordinate along a row")
@@ -50,13 +51,15 @@ const photogonio::cli::CommandSpec compare_command{
                    "use f(θi, θr) = f(−θi, −θr) (isotropic) outside the coverage");
       cmd.add_option("--reference-uncertainty", a->reference_uncertainty,
                      "relative standard uncertainty of the reference (added to its u_value)")
-          .capture_default_str();
+          .capture_default_str()
+          .at_least(0);
       cmd.add_flag("--no-angle-uncertainty", a->no_angle_uncertainty,
                    "leave out the slope × angle-uncertainty term (when u_beta already holds it)");
       cmd.add_flag("--include-flagged", a->include_flagged,
                    "count samples with other flags in the statistics");
       cmd.add_option("--coverage-factor", a->coverage_factor, "'within' means |z| ≤ this")
-          .capture_default_str();
+          .capture_default_str()
+          .positive();
       cmd.add_flag("--no-plots", a->no_plots, "do not draw the PNG plots");
       cli::add_out_option(cmd, a->common,
                           "output directory: per_sample.csv, per_light.csv, summary.json, plots/");

@@ -27,13 +27,18 @@ const photogonio::cli::CommandSpec demo_command{
       cmd.add_option("--materials", a->materials, "comma-separated built-in materials").capture_default_str();
       a->job.add(cmd);
       cmd.add_option("--rows", a->rows, "sensor rows simulated about the optical centre")
-          .capture_default_str();
-      cmd.add_option("--stride", a->stride, "column stride of the extraction").capture_default_str();
+          .capture_default_str()
+          .at_least(1);
+      cmd.add_option("--stride", a->stride, "column stride of the extraction")
+          .capture_default_str()
+          .at_least(1);
       cmd.add_option("--render-px", a->render_px,
                      "size of the side-by-side renders of truth and fits (0: no renders)")
-          .capture_default_str();
+          .capture_default_str()
+          .at_least(0);
       cmd.add_option("--render-spp", a->render_spp, "samples per pixel of those renders")
-          .capture_default_str();
+          .capture_default_str()
+          .at_least(1);
       a->opt.add(cmd);
       cli::add_seed_option(cmd, a->common);
       cli::add_out_option(cmd, a->common, "the output directory");

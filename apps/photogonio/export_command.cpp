@@ -157,14 +157,20 @@ const photogonio::cli::CommandSpec export_mitsuba_command{
       cmd.add_option("--light", a->light, "studio | uniform | point | directional | an .exr/.hdr map")
           .capture_default_str();
       cmd.add_option("--light-dir", a->light_dir, "point/directional light direction x,y,z").delimiter(',');
-      cmd.add_option("--strength", a->strength, "radiance scale of the lighting").capture_default_str();
-      cmd.add_option("--width", a->width, "image width (px)").capture_default_str();
-      cmd.add_option("--height", a->height, "image height (px)").capture_default_str();
-      cmd.add_option("--spp", a->spp, "samples per pixel").capture_default_str();
-      cmd.add_option("--bounces", a->bounces, "path length (1 = direct light only)").capture_default_str();
+      cmd.add_option("--strength", a->strength, "radiance scale of the lighting")
+          .capture_default_str()
+          .at_least(0);
+      cmd.add_option("--width", a->width, "image width (px)").capture_default_str().at_least(1);
+      cmd.add_option("--height", a->height, "image height (px)").capture_default_str().at_least(1);
+      cmd.add_option("--spp", a->spp, "samples per pixel").capture_default_str().at_least(1);
+      cmd.add_option("--bounces", a->bounces, "path length (1 = direct light only)")
+          .capture_default_str()
+          .at_least(1);
       cmd.add_option("--colour", a->colour_mode, "camera | srgb (needs --matrix)").capture_default_str();
       cmd.add_option("--matrix", a->matrix, "the camera's M.json (M̂: camera channels → XYZ)");
-      cmd.add_option("--pairs", a->pairs, "direction pairs for fitting the stand-in").capture_default_str();
+      cmd.add_option("--pairs", a->pairs, "direction pairs for fitting the stand-in")
+          .capture_default_str()
+          .at_least(1);
       cmd.add_flag("!--no-background", a->background, "hide the environment (Mitsuba hide_emitters)");
       cli::add_force_option(cmd, a->common);
       cli::add_quiet_option(cmd, a->common);

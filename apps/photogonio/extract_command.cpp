@@ -27,7 +27,8 @@ const photogonio::cli::CommandSpec extract_command{
       auto a = std::make_shared<ExtractArgs>();
       cmd.add_option("manifest", a->manifest, "the capture's manifest.toml").required();
       cli::add_out_option(cmd, a->common, "the SampleTable CSV to write (its sidecar is OUT.json)");
-      cmd.add_option("--stride", a->stride, "column stride (default: the manifest's column_stride)");
+      cmd.add_option("--stride", a->stride, "column stride (default: the manifest's column_stride)")
+          .at_least(0);
       cmd.add_flag("--brdf", a->brdf, "write f_r = β/π (1/sr) instead of the radiance factor β");
       cli::add_force_option(cmd, a->common);
       cli::add_quiet_option(cmd, a->common);

@@ -32,8 +32,7 @@ const photogonio::cli::CommandSpec fit_command{
       cmd.add_option("--model", a->model,
                      "model name (photogonio brdf list) or a MODEL.json giving start values and options")
           .required();
-      cmd.add_option("--cost", a->cost, fit::cost_names_list())
-          .capture_default_str();
+      cmd.add_option("--cost", a->cost, fit::cost_names_list()).capture_default_str();
       cmd.add_option("--train-lights", a->train_lights,
                      "fit on these light ids (comma-separated), test on the others");
       cmd.add_option("--matrix", a->matrix, "M.json (camera → XYZ) for de00/euclid-xyz and the ΔE figures");
@@ -60,8 +59,21 @@ const photogonio::cli::CommandSpec fit_command{
         if (model_file) {
           auto d = read_json_file(a->model);
           if (d.contains("model") && d["model"].is_object()) d = d["model"];  // a FitResult as the start
+          if (!d.is_object() || !d.contains("model") || !d["model"].is_string())
+            throw InputError(a->model, 0, "model", "must name the model (a string such as \"ward\")");
           o.model_description = d;
-          o.model = d.value("model", "");
+          o.model = d["model"].get<std::string>();
+          // The description checked here, so that a bad one is named by its file.
+          if (d.contains("channels") && d["channels"] != nlohmann::json(table.channels))
+            throw InputError(a->model, 0, "channels",
+                             "the model's channels " + d["channels"].dump() +
+                                 " are not the samples' channels " + nlohmann::json(table.channels).dump());
+          const auto* info = brdf::find_model_info(o.model);
+          if (!info || !info->per_wavelength) {  // (a per-wavelength model needs the table's camera)
+            nlohmann::json check = d;
+            check["channels"] = table.channels;
+            (void)brdf::make_model(check, a->model);
+          }
         } else {
           o.model = a->model;
         }

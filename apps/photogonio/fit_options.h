@@ -31,11 +31,13 @@ struct OptimizerArgs {
     if (with_name)
       cmd.add_option("--optimizer", optimizer, "auto | nelder-mead | bobyqa | ga | cmaes | de")
           .capture_default_str();
-    cmd.add_option("--population", population, "population of ga/cmaes/de (0: max(40, 10·dimension))");
-    cmd.add_option("--generations", generations, "generations of ga/cmaes/de (0: 150, cmaes 100)");
-    cmd.add_option("--max-evaluations", max_evaluations,
-                   "budget of each local run (0: 400·dimension + 2000)");
-    cmd.add_option("--restarts", restarts, "nelder-mead: further runs from the best point");
+    cmd.add_option("--population", population, "population of ga/cmaes/de (0: max(40, 10·dimension))")
+        .at_least(0);
+    cmd.add_option("--generations", generations, "generations of ga/cmaes/de (0: 150, cmaes 100)")
+        .at_least(0);
+    cmd.add_option("--max-evaluations", max_evaluations, "budget of each local run (0: 400·dimension + 2000)")
+        .at_least(0);
+    cmd.add_option("--restarts", restarts, "nelder-mead: further runs from the best point").at_least(0);
     cmd.add_flag("--random-start", random_start,
                  "nelder-mead: start from a random point in the bounds (seeded)");
     cmd.add_option("--polish", polish, "local polish after a global method: bobyqa | nelder-mead | none")

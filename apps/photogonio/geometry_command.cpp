@@ -42,14 +42,18 @@ const photogonio::cli::CommandSpec geometry_command{
       auto row = cmd.add_option("--row", a->row,
                                 "image row (default: the principal point's row; may be fractional)");
       cmd.add_option("--rows", a->rows, "rows R0:R1 (R0 included, R1 not)").excludes(row);
-      cmd.add_option("--stride", a->stride, "every N-th column (and row of --rows)").capture_default_str();
+      cmd.add_option("--stride", a->stride, "every N-th column (and row of --rows)")
+          .capture_default_str()
+          .at_least(1);
       cmd.add_flag("--closed-form", a->closed_form,
                    "use the thesis's in-plane closed forms (Paper IV Eq 1-2, Paper III Eq 7, 9)");
       cmd.add_option("--min-cos", a->min_cos, "usable: minimum cos θ_i (every light) and cos θ_r")
-          .capture_default_str();
+          .capture_default_str()
+          .in_range(0, 1);
       cmd.add_option("--max-variation", a->max_variation,
                      "usable: each light's irradiance stays above (1 - F) times its maximum over the region")
-          .capture_default_str();
+          .capture_default_str()
+          .in_range(0, 1);
       cli::add_out_option(cmd, a->common, "ANGLES.csv");
       cli::add_force_option(cmd, a->common);
       cli::add_quiet_option(cmd, a->common);

@@ -39,7 +39,8 @@ const photogonio::cli::CommandSpec reference_to_samples_command{
                      "ours | specular-positive (overrides the file's comment)");
       cmd.add_option("--reference-uncertainty", a->reference_uncertainty,
                      "relative standard uncertainty → u_beta")
-          .capture_default_str();
+          .capture_default_str()
+          .at_least(0);
       cli::add_out_option(cmd, a->common, "output SampleTable CSV (+ .json sidecar)");
       cli::add_force_option(cmd, a->common);
       cli::add_quiet_option(cmd, a->common);
@@ -93,10 +94,13 @@ const photogonio::cli::CommandSpec reference_simulate_command{
       cmd.add_option("--instrument", a->instrument, "gcms-3b | lambda-1050").capture_default_str();
       cmd.add_option("--angle-convention", a->convention, "of the written file: ours | specular-positive")
           .capture_default_str();
-      cmd.add_option("--detector-solid-angle-sr", a->omega_sr, "ω_r (lambda-1050)").capture_default_str();
+      cmd.add_option("--detector-solid-angle-sr", a->omega_sr, "ω_r (lambda-1050)")
+          .capture_default_str()
+          .positive();
       cmd.add_option("--fine-halfwidth-deg", a->fine_halfwidth,
                      "1° steps within this of the specular direction")
-          .capture_default_str();
+          .capture_default_str()
+          .in_range(0, 180);
       cli::add_out_option(cmd, a->common, "output reference table CSV (long form)");
       cli::add_force_option(cmd, a->common);
       cli::add_quiet_option(cmd, a->common);

@@ -199,15 +199,20 @@ const photogonio::cli::CommandSpec render_command{
           .capture_default_str();
       cmd.add_option("--light-id", a->light_id, "with --light setup: which light of the setup");
       cmd.add_option("--light-dir", a->light_dir, "point/directional light direction x,y,z").delimiter(',');
-      cmd.add_option("--strength", a->strength, "radiance scale of the lighting").capture_default_str();
+      cmd.add_option("--strength", a->strength, "radiance scale of the lighting")
+          .capture_default_str()
+          .at_least(0);
       cmd.add_option("--setup", a->setup, "setup TOML for --scene cylinder (default: the built-in one)");
-      cmd.add_option("--width", a->width, "image width (px)").capture_default_str();
+      cmd.add_option("--width", a->width, "image width (px)").capture_default_str().at_least(1);
       cmd.add_option("--height", a->height, "image height (px; the cylinder keeps the camera's aspect)")
-          .capture_default_str();
-      cmd.add_option("--spp", a->spp, "samples per pixel").capture_default_str();
-      cmd.add_option("--bounces", a->bounces, "path length (1 = direct light only)").capture_default_str();
+          .capture_default_str()
+          .at_least(1);
+      cmd.add_option("--spp", a->spp, "samples per pixel").capture_default_str().at_least(1);
+      cmd.add_option("--bounces", a->bounces, "path length (1 = direct light only)")
+          .capture_default_str()
+          .at_least(1);
       cmd.add_option("--sampling", a->sampling, "mis | material | light").capture_default_str();
-      cmd.add_option("--threads", a->threads, "threads (0 = all cores)").capture_default_str();
+      cmd.add_option("--threads", a->threads, "threads (0 = all cores)").capture_default_str().at_least(0);
       cmd.add_option("--colour", a->colour_mode, "camera | srgb (needs --matrix)").capture_default_str();
       cmd.add_option("--matrix", a->matrix, "the camera's M.json (M̂: camera channels → XYZ)");
       cmd.add_option("--camera", a->camera, "built-in materials: rgb | generic | SSF.csv")
@@ -218,7 +223,8 @@ const photogonio::cli::CommandSpec render_command{
           .capture_default_str();
       cmd.add_option("--tonemap", a->tonemap, "clip | reinhard").capture_default_str();
       cmd.add_option("--max-de", a->max_de, "ΔE00 at the top of the difference colour scale")
-          .capture_default_str();
+          .capture_default_str()
+          .positive();
       cmd.add_flag("!--no-background", a->background, "black background instead of the environment");
       cli::add_force_option(cmd, a->common);
       cli::add_quiet_option(cmd, a->common);

@@ -31,7 +31,7 @@ const photogonio::cli::CommandSpec run_command{
       cmd.add_option("manifest", a->manifest, "capture manifest (photogonio simulate writes one)").required();
       a->job.add(cmd);
       cmd.add_option("--train-lights", a->train_lights, "fit on these light ids, test on the others");
-      cmd.add_option("--stride", a->stride, "column stride (0: the manifest's)");
+      cmd.add_option("--stride", a->stride, "column stride (0: the manifest's)").at_least(0);
       a->opt.add(cmd);
       cli::add_seed_option(cmd, a->common);
       cli::add_out_option(cmd, a->common, "the output directory");

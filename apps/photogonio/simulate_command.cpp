@@ -113,9 +113,12 @@ const photogonio::cli::CommandSpec simulate_command{
       cmd.add_option("--rows", a->rows,
                      "built-in setup only: sensor rows kept about the optical centre (a region of interest; "
                      "0 = the full 2592)")
-          .capture_default_str();
+          .capture_default_str()
+          .at_least(0);
       cmd.add_option("--bits", a->bits, "ADC bits: 14 or 16").capture_default_str();
-      cmd.add_option("--stride", a->stride, "column stride written to the manifest").capture_default_str();
+      cmd.add_option("--stride", a->stride, "column stride written to the manifest")
+          .capture_default_str()
+          .at_least(1);
       cli::add_seed_option(cmd, a->common);
       cmd.add_option("--reference-out", a->reference_out,
                      "also write REF.csv: what a gonio-spectrophotometer would measure of the same material");

@@ -40,9 +40,9 @@ const photogonio::cli::CommandSpec uncertainty_command{
           .required();
       cmd.add_option("--method", a->method, "gum (first order, JCGM 100) | mc (Monte Carlo, JCGM 101)")
           .capture_default_str();
-      cmd.add_option("--draws", a->draws, "mc: number of draws").capture_default_str();
+      cmd.add_option("--draws", a->draws, "mc: number of draws").capture_default_str().at_least(2);
       cmd.add_option("--row", a->row, "image row (default: the principal point's row)");
-      cmd.add_option("--stride", a->stride, "every N-th column").capture_default_str();
+      cmd.add_option("--stride", a->stride, "every N-th column").capture_default_str().at_least(1);
       cli::add_seed_option(cmd, a->common);
       cli::add_out_option(cmd, a->common, "U.csv");
       cli::add_force_option(cmd, a->common);

@@ -41,6 +41,8 @@ void validate(const Camera& camera, const std::string& source) {
         throw InputError(
             source, 0, camera.channels[k],
             "sensitivity is negative at " + format_number(camera.sensitivity[k].wavelength_nm[i]) + " nm");
+    if (!(peak_value(camera.sensitivity[k]) > 0.0))
+      throw InputError(source, 0, camera.channels[k], "the sensitivity is zero at every wavelength");
   }
 }
 

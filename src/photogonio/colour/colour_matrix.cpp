@@ -17,8 +17,16 @@ Eigen::MatrixXd solve_rows(const Eigen::MatrixXd& Q, const Eigen::MatrixXd& T,
                            const std::optional<Eigen::VectorXd>& w, const std::optional<Eigen::Vector3d>& x) {
   const Eigen::Index n = Q.cols();
   Eigen::MatrixXd M(3, n);
+  // Collinear rows of Q (patches whose camera values lie on one line or plane, or a channel that
+  // is zero or a multiple of another) leave the matrix undetermined: refused, not solved.
+  const auto qr = Q.colPivHouseholderQr();
+  if (qr.rank() < n)
+    throw InputError("matrix fit: the camera values have rank " + std::to_string(qr.rank()) +
+                     " but there are " + std::to_string(n) +
+                     " channels (collinear patches, or a channel that is zero or a multiple of another): "
+                     "the matrix is singular");
   if (!w) {
-    const Eigen::MatrixXd sol = Q.colPivHouseholderQr().solve(T);  // N × 3
+    const Eigen::MatrixXd sol = qr.solve(T);  // N × 3
     M = sol.transpose();
     return M;
   }

@@ -111,6 +111,8 @@ Spectrum illuminant_from_spec(const std::string& name_or_path) {
     if (s.value[i] < 0.0)
       throw InputError(name_or_path, 0, "",
                        "illuminant power is negative at " + format_number(s.wavelength_nm[i]) + " nm");
+  if (!(peak_value(s) > 0.0))
+    throw InputError(name_or_path, 0, "", "the illuminant's power is zero at every wavelength");
   return s;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "photogonio/brdf/registry.h"
+#include "photogonio/core/csv.h"
 #include "photogonio/core/error.h"
 
 namespace photogonio::fit {
@@ -104,6 +105,11 @@ Parameterization::Parameterization(const brdf::Model& model, const ParamConstrai
     for (std::size_t k : flat_indices(model, name, "--fix")) {
       status_[k] = ParamStatus::fixed;
       fixed_value_[k] = value ? *value : params[k];
+      const auto& spec = specs[spec_of_[k]];
+      if (value && !(*value >= spec.lower && *value <= spec.upper))
+        throw InputError("--fix " + name + "=" + format_number(*value) + ": outside the bounds of " +
+                         label_[k] + " in model '" + model.name() + "' [" + format_number(spec.lower) + ", " +
+                         format_number(spec.upper) + "]");
     }
   for (const auto& [src, fol] : constraints.tied) {
     const auto s = flat_indices(model, src, "--tie");

@@ -84,7 +84,20 @@ double Scene::white_radiance() const {
 
 namespace {
 
+// The light's strength must be a finite number >= 0 and a point or directional light's direction
+// a finite non-zero vector: otherwise the image would be black or NaN without a word.
+void validate_lighting(const LightingSpec& spec) {
+  if (!std::isfinite(spec.strength) || spec.strength < 0.0)
+    throw InputError(
+        "--strength", 0, "",
+        "the lighting's strength must be a finite number >= 0, not " + std::to_string(spec.strength));
+  if ((spec.kind == "point" || spec.kind == "directional") &&
+      (!spec.direction.allFinite() || !(spec.direction.norm() > 0.0)))
+    throw InputError("--light-dir", 0, "", "the light's direction must be a finite non-zero vector x,y,z");
+}
+
 void add_lighting(Scene& scene, const LightingSpec& spec, std::size_t channels, double light_distance) {
+  validate_lighting(spec);
   const auto n = static_cast<int>(channels);
   const std::vector<double> white(channels, 1.0);
   auto times = [](std::vector<double> v, double f) {
@@ -167,6 +180,7 @@ Scene cylinder_scene(std::shared_ptr<const Reflectance> material, const geometry
   s.camera.principal_y_px = (cam.principal_y_px + 0.5) * k - 0.5;
   s.scale = r;
   if (options.lighting.kind == "setup") {
+    validate_lighting(options.lighting);
     if (setup.lights.empty()) throw InputError("setup", 0, "light", "the setup has no light");
     const auto& light =
         options.lighting.light_id.empty() ? setup.lights.front() : setup.light(options.lighting.light_id);

@@ -184,7 +184,18 @@ CaptureResult simulate_capture(const CaptureSpec& spec, const fs::path& dir) {
   for (double t : spec.exposures_s)
     if (!(t > 0.0) || !std::isfinite(t))
       throw InputError("--exposures", 0, "", "exposure times must be positive seconds");
+  for (std::size_t k = 0; k < spec.exposures_s.size(); ++k)
+    for (std::size_t j = 0; j < k; ++j)
+      if (exposure_tag(spec.exposures_s[j]) == exposure_tag(spec.exposures_s[k]))
+        throw InputError("--exposures", 0, "",
+                         format_number(spec.exposures_s[k]) + " s is given twice (one image per exposure)");
   if (spec.setup.lights.empty()) throw InputError("--lights", 0, "", "give at least one light");
+  for (std::size_t k = 0; k < spec.setup.lights.size(); ++k)
+    for (std::size_t j = 0; j < k; ++j)
+      if (spec.setup.lights[j].id == spec.setup.lights[k].id)
+        throw InputError("--lights", 0, "",
+                         "the light '" + spec.setup.lights[k].id +
+                             "' is given twice (two lights at one angle would be one capture)");
   if (spec.sensor.bits != 14 && spec.sensor.bits != 16)
     throw InputError("sensor", 0, "bits", "must be 14 or 16");
 
