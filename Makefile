@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: run test deps configure build build-cli bench sanitize format clean
+.PHONY: run test deps configure build build-cli bench sanitize fuzz format clean
 
 deps:
 	@bash scripts/install-deps
@@ -34,6 +34,23 @@ bench: deps
 
 sanitize:
 	$(MAKE) test BUILD=build-asan CMAKE_FLAGS="-DPHOTOGONIO_SANITIZE=ON -DPHOTOGONIO_PCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo"
+
+# libFuzzer on every parser: clang in build-fuzz/, each target run FUZZ_SECONDS from its corpus
+# in fuzz/corpus/<target>/ (new inputs go to build-fuzz/corpus/, crashes to build-fuzz/crashes/).
+FUZZ_SECONDS ?= 20
+FUZZ_BUILD ?= build-fuzz
+FUZZ_TARGETS = manifest setup sigmas sample_table model_json tiff merl reference_csv
+fuzz: deps
+	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+	  -DPHOTOGONIO_FUZZ=ON -DPHOTOGONIO_PCH=OFF -DPHOTOGONIO_BUILD_TESTS=OFF $(CMAKE_FLAGS)
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) $(addprefix --target fuzz_,$(FUZZ_TARGETS))
+	mkdir -p $(FUZZ_BUILD)/crashes
+	set -e; for t in $(FUZZ_TARGETS); do \
+	  mkdir -p $(FUZZ_BUILD)/corpus/$$t; \
+	  ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=0 \
+	  $(FUZZ_BUILD)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 -timeout=10 \
+	    -artifact_prefix=$(FUZZ_BUILD)/crashes/$$t- $(FUZZ_BUILD)/corpus/$$t fuzz/corpus/$$t; \
+	done
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cpp')
