@@ -115,7 +115,9 @@ const photogonio::cli::CommandSpec brdf_check_command{
     [](photogonio::cli::Command& cmd) {
       auto a = std::make_shared<CheckArgs>();
       cmd.add_option("model", a->model, "MODEL.json").required();
-      cmd.add_option("--pairs", a->pairs, "random direction pairs for reciprocity").capture_default_str().at_least(1);
+      cmd.add_option("--pairs", a->pairs, "random direction pairs for reciprocity")
+          .capture_default_str()
+          .at_least(1);
       cli::add_seed_option(cmd, a->common);
       cli::add_json_option(cmd, a->common);
       cli::add_out_option(cmd, a->common, "also write the report as JSON here", false);

@@ -139,8 +139,9 @@ TEST_F(ManifestTest, ContradictionsAreNamedWithTheirLine) {
   const Manifest m = parse(with("exposure_s = 0.04", "exposure_s = 0.04\n  exposure_override = true"));
   EXPECT_TRUE(m.lights[0].images[1].exposure_override);
   EXPECT_FALSE(m.lights[0].images[0].exposure_override);
-  EXPECT_EQ(m.lights[0].images[0].line, 20);  // its exposure_s
-  EXPECT_EQ(m.lights[1].images[0].line, 29);  // its file (no exposure_s)
+  const Manifest plain = parse(base());
+  EXPECT_EQ(plain.lights[0].images[0].line, 20);  // its exposure_s
+  EXPECT_EQ(plain.lights[1].images[0].line, 29);  // its file (no exposure_s)
 }
 
 TEST_F(ManifestTest, GeometricUncertaintyInlineOrByPath) {

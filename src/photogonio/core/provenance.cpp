@@ -63,6 +63,8 @@ nlohmann::json read_json_file(const fs::path& path) {
     const int line = 1 + static_cast<int>(std::count(text.begin(),
                                                      text.begin() + static_cast<std::ptrdiff_t>(upto), '\n'));
     throw InputError(path.string(), line, "", std::string("not valid JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {  // a number beyond a double, ...
+    throw InputError(path.string(), 0, "", std::string("not valid JSON: ") + e.what());
   }
 }
 

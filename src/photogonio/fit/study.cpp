@@ -15,6 +15,7 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include "photogonio/brdf/registry.h"
 #include "photogonio/core/csv.h"
 #include "photogonio/core/error.h"
 #include "photogonio/core/output.h"
@@ -188,6 +189,9 @@ StudyResult run_study(const measure::SampleTable& table, const StudyOptions& o, 
   const auto lights = o.lights.empty() ? table.light_ids() : o.lights;
   StudyOptions opts = o;
   opts.lights = lights;
+  // Every model is known before any fit starts (an unknown name is bad input, not a failed fit).
+  for (const auto& model : o.models)
+    if (!brdf::find_model_info(model)) (void)brdf::make_model(nlohmann::json{{"model", model}}, "--models");
   nlohmann::json config = study_config_json(opts);
   // The study's identity: its options and its input (a different table is a different study).
   const std::string table_hash = measure::content_hash(table);
