@@ -66,7 +66,8 @@ photogonio_test(e2e MODULES core LIBS photogonio_opencv  # render_cli_test reads
   SLOW FitCli.* DemoCli.* ReportCli.* ExportCli.* GonioCli.ReferenceToSamplesThenCompareTwoInstruments
        GonioCli.BadInputFailsCleanly RenderCli.SameSeedGivesTheSameImageWhateverTheThreads
        SimulateRuler.CalibratingAPerturbedSetupOnTheSimulatedRulerRecoversTheTrueAngles
-       SimulateRuler.WithoutTheOptionThereIsNoRulerAndBadRowsAreRefused)
+       SimulateRuler.WithoutTheOptionThereIsNoRulerAndBadRowsAreRefused
+       Cases/BadInputCatalogue.* Contradictions.* OutputFaults.*)
 
 # The installed package is usable from another project.
 add_test(NAME install_find_package
