@@ -32,20 +32,26 @@ const photogonio::cli::CommandSpec demo_command{
       cmd.add_option("--materials", a->materials, "comma-separated built-in materials").capture_default_str();
       a->job.add(cmd);
       cmd.add_option("--rows", a->rows, "sensor rows simulated about the optical centre")
-          .capture_default_str();
-      cmd.add_option("--stride", a->stride, "column stride of the extraction").capture_default_str();
+          .capture_default_str()
+          .at_least(1);
+      cmd.add_option("--stride", a->stride, "column stride of the extraction")
+          .capture_default_str()
+          .at_least(1);
       cmd.add_option("--render-px", a->render_px,
                      "size of the side-by-side renders of truth and fits (0: no renders)")
-          .capture_default_str();
+          .capture_default_str()
+          .at_least(0);
       cmd.add_option("--render-spp", a->render_spp, "samples per pixel of those renders")
-          .capture_default_str();
+          .capture_default_str()
+          .at_least(1);
       cmd.add_option("--study-models", a->study_models, "models of the lighting-subset study")
           .capture_default_str();
       cmd.add_option("--study-costs", a->study_costs, "costs of the study: " + fit::cost_names_list())
           .capture_default_str();
       cmd.add_option("--study-max-evaluations", a->study_max_evaluations,
                      "evaluation budget of each study fit (local BOBYQA from the model's start)")
-          .capture_default_str();
+          .capture_default_str()
+          .at_least(1);
       cmd.add_flag("--no-study", a->no_study, "leave out the lighting-subset study");
       cmd.add_flag("--no-compare", a->no_compare,
                    "leave out the comparison with the virtual gonio-spectrophotometer");
