@@ -58,12 +58,15 @@ def test_fit_releases_the_gil(fitted):
     # from the call to its end, no tick could be counted between `started` and `done`.
     import threading
 
-    _, table, _ = fitted
+    # The fit must outlast the wake-up of this thread (milliseconds on a loaded machine): the
+    # global stage of `auto` on a few thousand samples takes a good fraction of a second.
+    truth, _, _ = fitted
+    table = pg.synthetic_samples(truth, pg.Setup.default([0.0, -10.0, -20.0, -30.0, -40.0, -50.0]), columns=400)
     started, done = threading.Event(), threading.Event()
 
     def work():
         started.set()
-        pg.fit(table, "ward", optimizer="nelder-mead", seed=2)
+        pg.fit(table, "ward", optimizer="auto", seed=2)
         done.set()
 
     worker = threading.Thread(target=work)

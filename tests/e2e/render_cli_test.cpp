@@ -18,12 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string photogonio::test::read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 // sRGB encoding [IEC61966-2-1:1999, Eq 5.1] to 8 bits.
 int srgb8(double linear) {
   const double e = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
@@ -56,7 +50,7 @@ TEST(RenderCli, LambertSphereInAUniformEnvironmentIsAlbedoTimesRadiance) {
   const cv::Mat png = cv::imread((dir / "a.png").string(), cv::IMREAD_COLOR);
   ASSERT_EQ(png.type(), CV_8UC3);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(png.at<cv::Vec3b>(16, 16)[2 - c], srgb8(rho[c]), 1) << c;
-  EXPECT_NE(photogonio::test::read_text(dir / "a.json").find("\"seed\": 5"), std::string::npos);
+  EXPECT_NE(read_text(dir / "a.json").find("\"seed\": 5"), std::string::npos);
 }
 
 TEST(RenderCli, SameSeedGivesTheSameImageWhateverTheThreads) {
@@ -93,7 +87,7 @@ TEST(ReportCli, SmallRunDirectoryGivesAPageWithEverySection) {
   r = run_cli("report " + q(dir / "run") + " --render-size 32 --render-spp 4 --json --out " +
               q(dir / "r.html"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string html = photogonio::test::read_text(dir / "r.html");
+  const std::string html = read_text(dir / "r.html");
   ASSERT_FALSE(html.empty());
   for (const char* id :
        {"setup", "coverage", "curves", "chromaticity", "study", "residuals", "parameters", "renders"})
@@ -109,7 +103,7 @@ TEST(ExportCli, MitsubaSceneAndMerlAlias) {
   auto r =
       run_cli("export mitsuba " + q(dir / "lambert.json") + " --light uniform --out " + q(dir / "l.xml"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string xml = photogonio::test::read_text(dir / "l.xml");
+  const std::string xml = read_text(dir / "l.xml");
   EXPECT_EQ(xml.rfind("<?xml version=\"1.0\"", 0), 0u);
   EXPECT_NE(xml.find("<scene version=\"3.0.0\">"), std::string::npos);
   EXPECT_NE(xml.find("<bsdf type=\"diffuse\" id=\"material\">"), std::string::npos);
@@ -124,8 +118,8 @@ TEST(ExportCli, MitsubaSceneAndMerlAlias) {
   r = run_cli("export mitsuba " + q(dir / "ggx.json") + " --scene test-object --json --out " +
               q(dir / "g.xml"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(photogonio::test::read_text(dir / "g.xml").find("<bsdf type=\"blendbsdf\" id=\"material\">"), std::string::npos);
-  EXPECT_EQ(photogonio::test::read_text(dir / "g_object.ply").rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
+  EXPECT_NE(read_text(dir / "g.xml").find("<bsdf type=\"blendbsdf\" id=\"material\">"), std::string::npos);
+  EXPECT_EQ(read_text(dir / "g_object.ply").rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
   const cv::Mat map = cv::imread((dir / "g_envmap.exr").string(), cv::IMREAD_UNCHANGED);
   ASSERT_FALSE(map.empty());
   EXPECT_EQ(map.cols, 2 * map.rows);

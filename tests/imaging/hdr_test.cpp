@@ -221,7 +221,7 @@ class HdrFiles : public ::testing::Test {
     bracket_ = bracket_fixture::make_bracket(spec_);
     for (std::size_t k = 0; k < bracket_.size(); ++k) {
       files_.push_back(
-          {dir_ / ("e" + std::to_string(k) + ".tif"), std::numeric_limits<double>::quiet_NaN(), {}});
+          {dir_ / ("e" + std::to_string(k) + ".tif"), std::numeric_limits<double>::quiet_NaN(), {}, {}, 0, {}});
       write_tiff16(files_.back().path, bracket_[k]);
     }
   }
