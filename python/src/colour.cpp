@@ -1,5 +1,6 @@
 // Colour (docs/colour.md): CIELAB and CIEDE2000 vectorised over NumPy arrays, white points, and
 // the camera → XYZ matrix M̂ from spectral sensitivities [PaperII, Eq 5].
+#include <array>
 #include <optional>
 
 #include <pybind11/stl.h>
@@ -40,36 +41,38 @@ py::array_t<double> shaped(const Triples& like, py::ssize_t columns) {
 colour::XYZ xyz_of(const double* p) { return {p[0], p[1], p[2]}; }
 colour::Lab lab_of(const double* p) { return {p[0], p[1], p[2]}; }
 
-py::array_t<double> xyz_to_lab(const py::handle& xyz_arg, const py::handle& white_arg) {
-  const Triples xyz = triples(xyz_arg, "xyz"), white = triples(white_arg, "white");
+// Maps every row of `in` (N×3 or one triple) to a triple, relative to one white point, with
+// the GIL released: the shared loop of xyz_to_lab and lab_to_xyz.
+template <class Map>
+py::array_t<double> map_triples(const py::handle& in_arg, const char* name, const py::handle& white_arg,
+                                Map map) {
+  const Triples in = triples(in_arg, name), white = triples(white_arg, "white");
   if (!white.single) throw py::value_error("white: expected one XYZ triple, shape (3,)");
-  auto out = shaped(xyz, 3);
+  auto out = shaped(in, 3);
   double* o = out.mutable_data();
   const colour::XYZ w = xyz_of(white.row(0));
   py::gil_scoped_release release;
-  for (py::ssize_t i = 0; i < xyz.rows(); ++i) {
-    const colour::Lab lab = colour::xyz_to_lab(xyz_of(xyz.row(i)), w);
-    o[3 * i] = lab.L;
-    o[3 * i + 1] = lab.a;
-    o[3 * i + 2] = lab.b;
+  for (py::ssize_t i = 0; i < in.rows(); ++i) {
+    const auto t = map(in.row(i), w);
+    o[3 * i] = t[0];
+    o[3 * i + 1] = t[1];
+    o[3 * i + 2] = t[2];
   }
   return out;
 }
 
+py::array_t<double> xyz_to_lab(const py::handle& xyz_arg, const py::handle& white_arg) {
+  return map_triples(xyz_arg, "xyz", white_arg, [](const double* p, const colour::XYZ& w) {
+    const colour::Lab lab = colour::xyz_to_lab(xyz_of(p), w);
+    return std::array<double, 3>{lab.L, lab.a, lab.b};
+  });
+}
+
 py::array_t<double> lab_to_xyz(const py::handle& lab_arg, const py::handle& white_arg) {
-  const Triples lab = triples(lab_arg, "lab"), white = triples(white_arg, "white");
-  if (!white.single) throw py::value_error("white: expected one XYZ triple, shape (3,)");
-  auto out = shaped(lab, 3);
-  double* o = out.mutable_data();
-  const colour::XYZ w = xyz_of(white.row(0));
-  py::gil_scoped_release release;
-  for (py::ssize_t i = 0; i < lab.rows(); ++i) {
-    const colour::XYZ xyz = colour::lab_to_xyz(lab_of(lab.row(i)), w);
-    o[3 * i] = xyz.X;
-    o[3 * i + 1] = xyz.Y;
-    o[3 * i + 2] = xyz.Z;
-  }
-  return out;
+  return map_triples(lab_arg, "lab", white_arg, [](const double* p, const colour::XYZ& w) {
+    const colour::XYZ xyz = colour::lab_to_xyz(lab_of(p), w);
+    return std::array<double, 3>{xyz.X, xyz.Y, xyz.Z};
+  });
 }
 
 template <class Difference>
