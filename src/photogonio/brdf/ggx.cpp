@@ -70,11 +70,7 @@ class Ggx final : public Model {
         zero_row(f, i);
         continue;
       }
-      double hx = lx + vx, hy = ly + vy, hz = lz + vz;
-      const double inv_len = 1.0 / std::sqrt(hx * hx + hy * hy + hz * hz);
-      hx *= inv_len;
-      hy *= inv_len;
-      hz *= inv_len;
+      const auto [hx, hy, hz] = half_vector(lx, ly, lz, vx, vy, vz);
       const double c = vx * hx + vy * hy + vz * hz;
       const double inv_4 = 0.25 / (lz * vz);
       double dg_shared = 0.0;

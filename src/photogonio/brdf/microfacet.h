@@ -6,6 +6,16 @@
 
 namespace photogonio::brdf::detail {
 
+// The unit half vector h = (l + v)/|l + v| of two directions above the surface [Walter2007, Eq 13].
+struct HalfVector {
+  double x, y, z;
+};
+inline HalfVector half_vector(double lx, double ly, double lz, double vx, double vy, double vz) {
+  const double hx = lx + vx, hy = ly + vy, hz = lz + vz;
+  const double inv_len = 1.0 / std::sqrt(hx * hx + hy * hy + hz * hz);
+  return {hx * inv_len, hy * inv_len, hz * inv_len};
+}
+
 // Exact unpolarised Fresnel reflectance of a dielectric, c = v·h, g² = η² + c² − 1
 // ([Cook1982, §4]; [Sole2019, Eq 2.16] with g squared as in the original).
 inline double fresnel_unpolarised(double c, double eta) {

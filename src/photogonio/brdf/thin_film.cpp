@@ -143,11 +143,7 @@ class ThinFilm final : public Model {
         zero_row(f, i);
         continue;
       }
-      double hx = lx + vx, hy = ly + vy, hz = lz + vz;
-      const double inv_len = 1.0 / std::sqrt(hx * hx + hy * hy + hz * hz);
-      hx *= inv_len;
-      hy *= inv_len;
-      hz *= inv_len;
+      const auto [hx, hy, hz] = half_vector(lx, ly, lz, vx, vy, vz);
       const double cos_d = std::clamp(lx * hx + ly * hy + lz * hz, 0.0, 1.0);
       double dg = 0.0;
       if (beckmann_) {
