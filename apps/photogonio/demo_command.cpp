@@ -72,7 +72,6 @@ const photogonio::cli::CommandSpec demo_command{
         o.study_models = cli::split_list(a->study_models);
         o.study_costs.clear();
         for (const auto& c : cli::split_list(a->study_costs)) o.study_costs.push_back(fit::parse_cost(c));
-        if (a->study_max_evaluations < 1) throw InputError("--study-max-evaluations: must be at least 1");
         o.study_optimizer.max_evaluations = a->study_max_evaluations;
         o.study_optimizer.seed = a->common.seed;
         o.compare = !a->no_compare;
