@@ -56,6 +56,7 @@ if(PHOTOGONIO_FUZZ)
 endif()
 
 configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/photogonio/core/version.h @ONLY)
+configure_file(cmake/plugin_dirs.h.in ${CMAKE_BINARY_DIR}/generated/photogonio/core/plugin_dirs.h @ONLY)
 
 add_subdirectory(src/photogonio)
 add_subdirectory(apps/photogonio)

@@ -8,7 +8,7 @@ function(photogonio_bench name)
   endif()
   add_executable(bench_${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
   photogonio_link_modules(bench_${name} ${ARG_MODULES})
-  target_link_libraries(bench_${name} PRIVATE benchmark::benchmark benchmark::benchmark_main)
+  target_link_libraries(bench_${name} PRIVATE benchmark::benchmark benchmark::benchmark_main photogonio_opencv_codecs)
   set_target_properties(bench_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endfunction()
 

@@ -14,12 +14,17 @@ pkg_check_modules(LIBRAW REQUIRED IMPORTED_TARGET libraw_r)
 
 # Debian splits OpenCV into per-module packages; only libopencv-dev (which pulls in every
 # module, VTK included) ships OpenCVConfig.cmake. We need four modules, so find them directly.
+# imgcodecs (which loads GDAL, GDCM and about 130 other libraries) is its own target: only the
+# codec plugin (core/plugin.h), the tests and the benchmarks link it.
 find_path(OpenCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
 add_library(photogonio_opencv INTERFACE)
 target_include_directories(photogonio_opencv SYSTEM INTERFACE ${OpenCV_INCLUDE_DIR})
-foreach(part core imgproc imgcodecs photo)
+foreach(part core imgproc photo)
   find_library(OpenCV_${part}_LIBRARY opencv_${part} REQUIRED)
   target_link_libraries(photogonio_opencv INTERFACE ${OpenCV_${part}_LIBRARY})
 endforeach()
+find_library(OpenCV_imgcodecs_LIBRARY opencv_imgcodecs REQUIRED)
+add_library(photogonio_opencv_codecs INTERFACE)
+target_link_libraries(photogonio_opencv_codecs INTERFACE photogonio_opencv ${OpenCV_imgcodecs_LIBRARY})
 
 find_package(Threads REQUIRED)

@@ -9,13 +9,16 @@ install(TARGETS photogonio photogonio_opencv EXPORT photogonioTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS photogonio_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The plugins, where the library looks for them (core/plugin.h).
+install(TARGETS photogonio_codecs photogonio_evolve LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/photogonio)
 # Public headers only: the modules' internal headers (their own helpers, never included by a
 # public header) stay out of the installed tree.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/photogonio DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.h"
         PATTERN "surface_kernel.h" EXCLUDE PATTERN "toml_fields.h" EXCLUDE
         PATTERN "raw_decode.h" EXCLUDE PATTERN "large_buffer.h" EXCLUDE PATTERN "tiff_format.h" EXCLUDE
-        PATTERN "phong_lobe.h" EXCLUDE PATTERN "lobe_math.h" EXCLUDE PATTERN "models.h" EXCLUDE)
+        PATTERN "phong_lobe.h" EXCLUDE PATTERN "lobe_math.h" EXCLUDE PATTERN "models.h" EXCLUDE
+        PATTERN "codec_table.h" EXCLUDE PATTERN "codecs.h" EXCLUDE PATTERN "evolve_table.h" EXCLUDE)
 install(FILES ${CMAKE_BINARY_DIR}/generated/photogonio/core/version.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/photogonio/core)
 install(EXPORT photogonioTargets NAMESPACE photogonio:: DESTINATION ${PHOTOGONIO_CMAKE_DIR})

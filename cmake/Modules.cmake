@@ -91,3 +91,21 @@ function(photogonio_link_modules target)
     target_link_libraries(${target} PRIVATE photogonio_${m})
   endforeach()
 endfunction()
+
+# photogonio_plugin(<name> <source> [LIBS target...]): the plugin libphotogonio_<name>.so
+# (core/plugin.h), loaded on first use by the module that needs it. Plugins are built into
+# <build>/lib/photogonio, `../lib/photogonio` from the executables in <build>/bin and the
+# tests' folder, as in the installed layout.
+set(PHOTOGONIO_BUILD_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/photogonio)
+set(PHOTOGONIO_INSTALLED_PLUGIN_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/photogonio)
+function(photogonio_plugin name source)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_library(photogonio_${name} MODULE ${source})
+  target_include_directories(photogonio_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+  target_link_libraries(photogonio_${name} PRIVATE ${ARG_LIBS})
+  set_target_properties(photogonio_${name} PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${PHOTOGONIO_BUILD_PLUGIN_DIR}
+    CXX_VISIBILITY_PRESET hidden
+    UNITY_BUILD OFF)
+  set_property(GLOBAL APPEND PROPERTY PHOTOGONIO_PLUGINS photogonio_${name})
+endfunction()

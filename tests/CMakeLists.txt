@@ -25,7 +25,7 @@ function(photogonio_test dir)
   add_executable(test_${name} ${sources})
   photogonio_link_modules(test_${name} ${ARG_MODULES})
   target_link_libraries(test_${name} PRIVATE photogonio_test_support GTest::gtest GTest::gmock
-                                             GTest::gtest_main ${ARG_LIBS})
+                                             GTest::gtest_main photogonio_opencv_codecs ${ARG_LIBS})
   target_compile_definitions(test_${name} PRIVATE
     PHOTOGONIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PHOTOGONIO_CLI="$<TARGET_FILE:photogonio_cli>")

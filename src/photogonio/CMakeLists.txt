@@ -1,16 +1,24 @@
 # Modules in dependency order; see docs/90-design.md ("Modules") for who may use whom.
-photogonio_module(core LIBS Eigen3::Eigen nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus TBB::tbb Threads::Threads)
+photogonio_module(core LIBS Eigen3::Eigen nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus TBB::tbb Threads::Threads
+                       ${CMAKE_DL_LIBS})
 photogonio_module(colour DEPS core)
 photogonio_module(geometry DEPS core)
 photogonio_module(imaging DEPS core LIBS photogonio_opencv PkgConfig::LIBRAW)
 photogonio_module(brdf DEPS core colour LIBS hwy::hwy)
 photogonio_module(measure DEPS core colour geometry imaging brdf)
-photogonio_module(fit DEPS core brdf colour measure LIBS NLopt::nlopt_cxx Pagmo::pagmo)
+photogonio_module(fit DEPS core brdf colour measure LIBS NLopt::nlopt_cxx)
 photogonio_module(gonio DEPS core colour measure brdf)
 photogonio_module(simulate DEPS core brdf colour geometry imaging measure gonio)
 photogonio_module(render DEPS core brdf colour imaging geometry)
 photogonio_module(report DEPS core brdf colour measure fit gonio render)
 photogonio_module(jobs DEPS core colour geometry measure fit gonio simulate render report)
+
+# The plugins (core/plugin.h), loaded on first use: OpenCV's image codecs for imaging, pagmo2's
+# global optimisers for fit. Whatever links a module builds its plugin.
+photogonio_plugin(codecs imaging/plugin/codecs_plugin.cpp LIBS photogonio_opencv_codecs)
+photogonio_plugin(evolve fit/plugin/evolve_plugin.cpp LIBS Pagmo::pagmo)
+add_dependencies(photogonio_imaging photogonio_codecs)
+add_dependencies(photogonio_fit photogonio_evolve)
 
 # The one installed library: every module's objects.
 add_library(photogonio STATIC)
@@ -28,4 +36,5 @@ target_include_directories(photogonio PUBLIC
 # their headers.
 target_link_libraries(photogonio
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
-  PRIVATE TBB::tbb Threads::Threads NLopt::nlopt_cxx Pagmo::pagmo hwy::hwy PkgConfig::LIBRAW photogonio_opencv)
+  PRIVATE TBB::tbb Threads::Threads ${CMAKE_DL_LIBS} NLopt::nlopt_cxx hwy::hwy PkgConfig::LIBRAW photogonio_opencv)
+add_dependencies(photogonio photogonio_codecs photogonio_evolve)

@@ -8,13 +8,11 @@
 
 #include <Eigen/Cholesky>
 #include <nlopt.hpp>
-#include <pagmo/algorithms/cmaes.hpp>
-#include <pagmo/algorithms/de.hpp>
-#include <pagmo/algorithms/sga.hpp>
-#include <pagmo/population.hpp>
-#include <pagmo/problem.hpp>
+#include <stdexcept>
 
 #include "photogonio/core/error.h"
+#include "photogonio/core/plugin.h"
+#include "photogonio/fit/evolve_table.h"
 
 namespace photogonio::fit {
 
@@ -167,53 +165,54 @@ void polish_until_stalled(nlopt::algorithm alg, Tracker& t, const std::vector<do
   run_local(nlopt::LN_NELDERMEAD, t, lo, hi, t.best_x(), o, 1e-3);
 }
 
-struct PagmoProblem {
-  std::shared_ptr<Tracker> tracker;
-  std::vector<double> lo, hi;
-  pagmo::vector_double fitness(const pagmo::vector_double& x) const { return {(*tracker)(x.data())}; }
-  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const { return {lo, hi}; }
-};
+const detail::EvolveTable& evolve_plugin() {
+  static const detail::EvolveTable* const t = [] {
+    using Entry = const detail::EvolveTable* (*)();
+    const auto entry = reinterpret_cast<Entry>(
+        plugin_symbol("evolve", "the global optimisers ga, cmaes and de", detail::kEvolveTableSymbol));
+    const detail::EvolveTable* loaded = entry();
+    if (loaded == nullptr || loaded->version != detail::kEvolveTableVersion)
+      throw std::runtime_error("the plugin libphotogonio_evolve.so belongs to another version of photogonio");
+    return loaded;
+  }();
+  return *t;
+}
 
-// Runs a pagmo algorithm; returns up to `candidates` good and mutually distinct members of the
-// final population (best first; distinct = ≥ 5 % of the box apart in some coordinate).
+// Runs a population-based algorithm (the evolve plugin); returns up to `candidates` good and
+// mutually distinct members of the final population (best first; distinct = ≥ 5 % of the box
+// apart in some coordinate).
 std::vector<std::vector<double>> run_global(OptimizerKind kind, const std::shared_ptr<Tracker>& t,
                                             const std::vector<double>& lo, const std::vector<double>& hi,
                                             const std::vector<double>& x0, const OptimizerOptions& o,
                                             std::uint64_t seed, std::size_t candidates) {
   const auto d = static_cast<int>(lo.size());
-  const int pop_size = o.population > 0 ? o.population : std::max(40, 10 * d);
-  const int gens = o.generations > 0 ? o.generations : (kind == OptimizerKind::cmaes ? 100 : 150);
-  const auto seed32 = static_cast<unsigned>(seed ^ (seed >> 32));
-  pagmo::problem prob{PagmoProblem{t, lo, hi}};
-  pagmo::population pop{prob, static_cast<pagmo::population::size_type>(pop_size), seed32};
-  // The start point takes one place in the population ([Sole2019]'s guess is not thrown away).
-  if (!x0.empty()) pop.set_x(0, x0);
+  detail::EvolveRequest request;
   switch (kind) {
-    case OptimizerKind::ga: {
-      // Simulated binary crossover and polynomial mutation [Deb1995], tournament of 2.
-      pagmo::sga algo(static_cast<unsigned>(gens), 0.9, 10.0, 1.0 / std::max(1, d), 20.0, 2u, "sbx",
-                      "polynomial", "tournament", seed32);
-      pop = algo.evolve(pop);
+    case OptimizerKind::ga:
+      request.algorithm = detail::EvolveAlgorithm::sga;
       break;
-    }
-    case OptimizerKind::cmaes: {
-      pagmo::cmaes algo(static_cast<unsigned>(gens), -1, -1, -1, -1, 0.3, 1e-14, 1e-14, false, true, seed32);
-      pop = algo.evolve(pop);
+    case OptimizerKind::cmaes:
+      request.algorithm = detail::EvolveAlgorithm::cmaes;
       break;
-    }
-    case OptimizerKind::de: {
-      pagmo::de algo(static_cast<unsigned>(gens), 0.7, 0.9, 2u, 1e-14, 1e-14, seed32);
-      pop = algo.evolve(pop);
+    case OptimizerKind::de:
+      request.algorithm = detail::EvolveAlgorithm::de;
       break;
-    }
     default:
-      break;
+      throw std::logic_error("run_global: " + optimizer_name(kind) + " is not a population-based optimiser");
   }
-  const auto xs = pop.get_x();
-  const auto fs = pop.get_f();
+  request.lower = lo;
+  request.upper = hi;
+  request.start = x0;
+  request.population = o.population > 0 ? o.population : std::max(40, 10 * d);
+  request.generations = o.generations > 0 ? o.generations : (kind == OptimizerKind::cmaes ? 100 : 150);
+  request.seed = static_cast<unsigned>(seed ^ (seed >> 32));
+  request.cost = [t](const double* x) { return (*t)(x); };
+  const detail::EvolvedPopulation pop = evolve_plugin().evolve(request);
+  const auto& xs = pop.x;
+  const auto& fs = pop.cost;
   std::vector<std::size_t> order(xs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return fs[a][0] < fs[b][0]; });
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return fs[a] < fs[b]; });
   std::vector<std::vector<double>> picked;
   for (std::size_t i : order) {
     if (picked.size() >= candidates) break;

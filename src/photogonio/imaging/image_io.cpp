@@ -12,6 +12,7 @@
 
 #include "photogonio/core/error.h"
 #include "photogonio/core/output.h"
+#include "photogonio/imaging/codecs.h"
 #include "photogonio/imaging/raw_decode.h"
 #include "photogonio/imaging/tiff_format.h"
 
@@ -67,7 +68,7 @@ void check_band(const fs::path& path, const ReadOptions& o, int height, int* row
 Image read_opencv(const fs::path& path, const ReadOptions& o, const detail::TiffLayout* tiff) {
   cv::Mat m;
   try {
-    m = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+    m = codecs::read(path.string(), cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception& e) {
     throw InputError(path.string(), 0, "", std::string("cannot decode the image (OpenCV: ") + e.what() + ")");
   }
@@ -143,11 +144,11 @@ Image read_opencv(const fs::path& path, const ReadOptions& o, const detail::Tiff
 bool have_exr_reader() {
   // cv::haveImageReader wants an existing file; round-trip a 1×1 image through memory instead.
   try {
-    if (!cv::haveImageWriter(".exr")) return false;
+    if (!codecs::have_writer(".exr")) return false;
     std::vector<unsigned char> bytes;
     const cv::Mat one(1, 1, CV_32FC1, cv::Scalar(0.5));
-    if (!cv::imencode(".exr", one, bytes)) return false;
-    const cv::Mat back = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+    if (!codecs::encode(".exr", one, bytes)) return false;
+    const cv::Mat back = codecs::decode(bytes, cv::IMREAD_UNCHANGED);
     return !back.empty() && back.depth() == CV_32F;
   } catch (const cv::Exception&) {
     return false;
@@ -215,7 +216,7 @@ void write_image8(const fs::path& path, const Image& image) {
   const std::string ext = path.extension().string().empty() ? ".png" : path.extension().string();
   std::vector<int> params;
   if (ext == ".jpg" || ext == ".jpeg") params = {cv::IMWRITE_JPEG_QUALITY, 98};
-  if (!cv::imencode(ext, m, bytes, params))
+  if (!codecs::encode(ext, m, bytes, params))
     throw InputError(path.string(), 0, "", "OpenCV cannot encode this format");
   write_text_atomic(path, std::string(bytes.begin(), bytes.end()));
 }

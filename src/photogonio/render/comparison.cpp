@@ -1,7 +1,6 @@
 #include "photogonio/render/comparison.h"
 
 #include <algorithm>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "photogonio/colour/difference.h"

@@ -6,6 +6,7 @@
 #include "photogonio/core/error.h"
 #include "photogonio/core/output.h"
 #include "photogonio/core/provenance.h"
+#include "photogonio/imaging/codecs.h"
 
 namespace photogonio::render {
 
@@ -21,11 +22,11 @@ std::string encode_png(int width, int height, int channels, const std::vector<st
   else
     bgr = m;
   std::vector<uchar> buf;
-  if (!cv::imencode(".png", bgr, buf)) throw ComputeError("PNG encoding failed");
+  if (!imaging::codecs::encode(".png", bgr, buf)) throw ComputeError("PNG encoding failed");
   return to_string(buf);
 }
 
-bool have_exr_writer() { return cv::haveImageWriter(".exr"); }
+bool have_exr_writer() { return imaging::codecs::have_writer(".exr"); }
 
 std::string encode_linear(int width, int height, int channels, const std::vector<float>& rgb,
                           std::string& extension) {
@@ -39,7 +40,7 @@ std::string encode_linear(int width, int height, int channels, const std::vector
   std::vector<uchar> buf;
   std::vector<int> params;
   if (extension == ".exr") params = {cv::IMWRITE_EXR_TYPE, cv::IMWRITE_EXR_TYPE_FLOAT};
-  if (!cv::imencode(extension, bgr, buf, params))
+  if (!imaging::codecs::encode(extension, bgr, buf, params))
     throw ComputeError("linear image encoding failed (" + extension + ")");
   return to_string(buf);
 }
