@@ -17,7 +17,7 @@ using namespace photogonio;
 
 struct StudyArgs {
   cli::CommonOptions common;
-  std::string samples, models = "abc", costs = "m2", optimizers = "auto", seeds = "1", lights, matrix;
+  std::string samples, models = "abc", costs = "m2", optimizers = "auto", seeds = "1", lights, matrix, shard;
   int threads = 0;
   cli::OptimizerArgs opt;
 };
@@ -35,6 +35,9 @@ const photogonio::cli::CommandSpec study_command{
       cmd.add_option("--lights", a->lights, "the lights to combine (default: all)");
       cmd.add_option("--matrix", a->matrix, "M.json (camera → XYZ) for ΔE_u'v' and ΔE00");
       cmd.add_option("--threads", a->threads, "worker threads (0: all cores)").at_least(0);
+      cmd.add_option("--shard", a->shard,
+                     "K/N: run every N-th job from the K-th into DIR/shard-K-of-N/ (the last shard to "
+                     "finish merges DIR/results.csv); auto: K and N from mpirun or srun");
       a->opt.add(cmd, false);
       cli::add_out_option(cmd, a->common, "the study directory (resumed when it holds the same study)");
       cli::add_force_option(cmd, a->common);
@@ -65,6 +68,7 @@ const photogonio::cli::CommandSpec study_command{
             a->matrix.empty() ? fit::matrix_from_table(table) : colour::read_matrix_json(a->matrix);
         o.quiet = a->common.quiet;
         o.threads = a->threads;
+        if (!a->shard.empty()) o.shard = fit::parse_shard(a->shard, "--shard");
         Provenance p;
         p.command = cli::invocation();
         p.inputs = {a->samples};
@@ -72,9 +76,20 @@ const photogonio::cli::CommandSpec study_command{
         p.options = fit::study_config_json(o);
         check_output_against_inputs(a->common.out, {a->samples, a->samples + ".json", a->matrix});
         const auto r = fit::run_study(table, o, a->common.out, a->common.force, provenance_json(p));
-        if (!a->common.quiet)
-          std::cout << r.jobs << " fits (" << r.done_before << " done before, " << r.run_now
-                    << " now); wrote " << r.results_csv.string() << " and " << r.summary_csv.string() << "\n";
+        if (a->common.quiet) return;
+        if (o.shard.count > 1) {
+          std::cout << "shard " << o.shard.index << "/" << o.shard.count << ": " << r.shard_jobs << " of "
+                    << r.jobs << " fits (" << r.done_before << " done before, " << r.run_now << " now); ";
+          if (r.merged)
+            std::cout << "every shard is done: merged " << r.results_csv.string() << " and "
+                      << r.summary_csv.string() << "\n";
+          else
+            std::cout << "other shards are still running; the last to finish merges "
+                      << r.results_csv.string() << "\n";
+          return;
+        }
+        std::cout << r.jobs << " fits (" << r.done_before << " done before, " << r.run_now << " now); wrote "
+                  << r.results_csv.string() << " and " << r.summary_csv.string() << "\n";
       });
     }};
 

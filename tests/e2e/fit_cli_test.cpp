@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -205,6 +207,87 @@ TEST_F(FitCli, StudyOfADifferentTableStartsOverOnlyWithForce) {
                     q(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("(7 done before, 0 now)"), std::string::npos) << r.out;
+}
+
+// results.csv without its time_s column (the one figure that depends on the run, not the study).
+std::string results_without_time(const fs::path& results_csv) {
+  std::istringstream in(read_text(results_csv));
+  std::string text, line;
+  std::size_t time_column = std::string::npos;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::stringstream ss(line);
+    for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
+    if (time_column == std::string::npos) {
+      time_column =
+          static_cast<std::size_t>(std::find(fields.begin(), fields.end(), "time_s") - fields.begin());
+      EXPECT_LT(time_column, fields.size()) << "no time_s column in " << results_csv;
+    }
+    if (time_column < fields.size()) fields.erase(fields.begin() + static_cast<std::ptrdiff_t>(time_column));
+    for (const auto& f : fields) text += f + ",";
+    text += "\n";
+  }
+  return text;
+}
+
+TEST_F(FitCli, StudyShardsRunInTurnMergeIntoTheSingleProcessResults) {
+  const std::string study =
+      "study " + q(dir_ / "samples.csv") + " --models lambert,ward --costs m2 --threads 1 ";
+  auto r = test::run_cli(study + "--out " + q(dir_ / "shard-whole") + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path out = dir_ / "shard-parts";
+  r = test::run_cli(study + "--shard 1/2 --out " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("7 of 14 fits"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("still running"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out / "results.csv"));  // not merged before every shard is done
+  r = test::run_cli(study + "--shard 2/2 --out " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("merged"), std::string::npos) << r.out;
+  EXPECT_EQ(read_csv(out / "shard-1-of-2" / "results.csv").row_count(), 7u);
+  EXPECT_EQ(read_csv(out / "shard-2-of-2" / "results.csv").row_count(), 7u);
+  EXPECT_EQ(results_without_time(out / "results.csv"),
+            results_without_time(dir_ / "shard-whole" / "results.csv"));
+  EXPECT_EQ(read_text(out / "summary.csv"), read_text(dir_ / "shard-whole" / "summary.csv"));
+  // A run without --shard on the merged study finds every fit done.
+  r = test::run_cli(study + "--out " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("(14 done before, 0 now)"), std::string::npos) << r.out;
+}
+
+TEST_F(FitCli, StudyShardsUnderMpirunMergeIntoTheSingleProcessResults) {
+  if (std::system("command -v mpirun >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "mpirun (Debian openmpi-bin) is not installed";
+  const std::string study =
+      "study " + q(dir_ / "samples.csv") + " --models lambert,ward --costs m2 --threads 1 ";
+  auto r = test::run_cli(study + "--out " + q(dir_ / "mpi-whole") + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path out = dir_ / "mpi-shards";
+  // Two processes on this machine, each told its rank by Open MPI (--shard auto).
+  const std::string cmd = "mpirun --allow-run-as-root --oversubscribe -np 2 " + q(test::cli_path()) + " " +
+                          study + "--shard auto --quiet --out " + q(out) + " >" + q(dir_ / "mpirun.log") +
+                          " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read_text(dir_ / "mpirun.log");
+  EXPECT_TRUE(fs::exists(out / "shard-1-of-2" / "results.csv"));
+  EXPECT_TRUE(fs::exists(out / "shard-2-of-2" / "results.csv"));
+  EXPECT_EQ(results_without_time(out / "results.csv"),
+            results_without_time(dir_ / "mpi-whole" / "results.csv"));
+  EXPECT_EQ(read_text(out / "summary.csv"), read_text(dir_ / "mpi-whole" / "summary.csv"));
+}
+
+TEST_F(FitCli, StudyShardThatIsNotKOfNIsRefused) {
+  // "auto" outside any launcher: no rank in the environment.
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE", "PMI_RANK", "PMI_SIZE",
+                           "SLURM_PROCID", "SLURM_NTASKS"})
+    ::unsetenv(name);
+  for (const char* bad : {"3/2", "0/2", "2", "1/0", "a/b", "auto"}) {
+    const fs::path out = dir_ / "bad-shard";
+    const auto r = test::run_cli("study " + q(dir_ / "samples.csv") + " --models lambert --shard " + bad +
+                                 " --out " + q(out));
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("--shard"), std::string::npos) << bad << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << bad;
+  }
 }
 
 TEST_F(FitCli, RunWritesSamplesFitsSummaryPlotsAndReport) {

@@ -12,6 +12,14 @@
 #include <set>
 #include <sstream>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <memory>
+#include <tuple>
+
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
@@ -20,6 +28,7 @@
 #include "photogonio/core/error.h"
 #include "photogonio/core/output.h"
 #include "photogonio/core/provenance.h"
+#include "photogonio/fit/study_shard.h"
 #include "photogonio/measure/content_hash.h"
 
 namespace photogonio::fit {
@@ -102,7 +111,8 @@ std::vector<std::string> result_row(const Job& j, const FitResult& r) {
   for (double v : a.delta_err_p) row.push_back(csv_number(v));
   for (double v : a.rms) row.push_back(csv_number(v));
   std::string params;
-  for (const auto& p : r.parameters) params += (params.empty() ? "" : ";") + p.label + "=" + csv_number(p.value);
+  for (const auto& p : r.parameters)
+    params += (params.empty() ? "" : ";") + p.label + "=" + csv_number(p.value);
   row.push_back(params);
   return row;
 }
@@ -180,12 +190,188 @@ BoxStats box_stats(std::vector<double> v) {
   return b;
 }
 
+namespace {
+
+// The finished rows of a results.csv by key (complete lines only: a line cut by an
+// interruption is dropped); a missing file has none.
+std::map<std::string, std::string> finished_rows(const fs::path& results_csv,
+                                                 const std::vector<std::string>& cols) {
+  std::map<std::string, std::string> rows;
+  if (!fs::exists(results_csv)) return rows;
+  std::ifstream in(results_csv);
+  std::string line;
+  bool first = true;
+  while (std::getline(in, line)) {
+    if (first) {
+      first = false;
+      if (split(line, ',') != cols) throw InputError(results_csv.string() + ": unexpected header");
+      continue;
+    }
+    if (in.eof()) break;  // no newline: a partial line
+    const auto fields = split(line, ',');
+    if (fields.size() == cols.size()) rows.emplace(fields[0], line);
+  }
+  return rows;
+}
+
+// results.csv with the rows of `jobs` that `rows` holds, in the order of `jobs`.
+std::string results_text(const std::vector<Job>& jobs, const std::map<std::string, std::string>& rows,
+                         const std::vector<std::string>& cols) {
+  std::string text = join(cols, ",") + "\n";
+  for (const auto& j : jobs)
+    if (const auto it = rows.find(j.key); it != rows.end()) text += it->second + "\n";
+  return text;
+}
+
+// The study's identity without the shard that ran it.
+nlohmann::json without_shard(nlohmann::json config) {
+  if (config.is_object()) config.erase("shard");
+  return config;
+}
+
+// The finished rows of every shard directory in `dir` that ran this study (`config`).
+std::map<std::string, std::string> shard_rows(const fs::path& dir, const nlohmann::json& config,
+                                              const std::vector<std::string>& cols) {
+  std::map<std::string, std::string> rows;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return rows;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_directory() || name.rfind("shard-", 0) != 0) continue;
+    const fs::path json = entry.path() / "study.json";
+    if (!fs::exists(json)) continue;
+    if (without_shard(read_json_file(json)["config"]) != config) continue;
+    rows.merge(finished_rows(entry.path() / "results.csv", cols));
+  }
+  return rows;
+}
+
+// Box-and-whisker statistics per model, cost, optimiser and subset size of results.csv.
+void write_summary(const fs::path& results_csv, const fs::path& summary_csv,
+                   const std::vector<std::string>& channels) {
+  const CsvTable t = read_csv(results_csv);
+  std::vector<std::string> metrics{"delta_err_p_mean", "duv_mean", "de00_mean", "err"};
+  for (const auto& c : channels) metrics.push_back("delta_err_p_" + c);
+  std::map<std::tuple<std::string, std::string, std::string, int>, std::map<std::string, std::vector<double>>>
+      groups;
+  for (std::size_t r = 0; r < t.row_count(); ++r) {
+    const auto key =
+        std::make_tuple(t.text(r, t.column_index("model")), t.text(r, t.column_index("cost")),
+                        t.text(r, t.column_index("optimizer")), static_cast<int>(t.number(r, "subset_size")));
+    for (const auto& m : metrics) {
+      const auto& s = t.text(r, t.column_index(m));
+      if (!s.empty()) groups[key][m].push_back(t.number(r, m));
+    }
+  }
+  CsvWriter w({"model", "cost", "optimizer", "subset_size", "metric", "n", "min", "q1", "median", "q3", "max",
+               "whisker_low", "whisker_high", "outliers"});
+  w.comment(
+      "photogonio study: box-and-whisker statistics over every subset of each size [PaperVI, Fig 7, 9]");
+  w.comment("metrics evaluated on every usable sample; quartiles Hyndman-Fan type 7; whiskers 1.5 IQR");
+  for (const auto& [key, ms] : groups)
+    for (const auto& m : metrics) {
+      if (!ms.count(m)) continue;
+      const BoxStats b = box_stats(ms.at(m));
+      std::string outl;
+      for (double x : b.outliers) outl += (outl.empty() ? "" : ";") + csv_number(x);
+      w.row({std::get<0>(key), std::get<1>(key), std::get<2>(key), std::to_string(std::get<3>(key)), m,
+             std::to_string(b.n), csv_number(b.min), csv_number(b.q1), csv_number(b.median), csv_number(b.q3),
+             csv_number(b.max), csv_number(b.whisker_low), csv_number(b.whisker_high), outl});
+    }
+  write_text_atomic(summary_csv, w.str());
+}
+
+// Whether `dir` holds anything but shard directories (and the hidden lock and staging entries
+// of the runs writing there).
+bool holds_other_than_shards(const fs::path& dir) {
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || name[0] == '.') continue;
+    if (!(entry.is_directory() && name.rfind("shard-", 0) == 0)) return true;
+  }
+  return false;
+}
+
+bool has_shards(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return false;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.is_directory() && entry.path().filename().string().rfind("shard-", 0) == 0) return true;
+  return false;
+}
+
+// The shards of one study merge one at a time: a blocking lock on `dir`/.shards.lock (a shard
+// that finishes while another merges waits for it rather than failing).
+class MergeLock {
+ public:
+  explicit MergeLock(const fs::path& dir) : path_(dir / ".shards.lock") {
+    fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw InputError(path_.string(), 0, "", "cannot create the file");
+    while (::flock(fd_, LOCK_EX) != 0)
+      if (errno != EINTR) {
+        ::close(fd_);
+        throw InputError(path_.string(), 0, "", "cannot lock the file");
+      }
+  }
+  ~MergeLock() { ::close(fd_); }
+  MergeLock(const MergeLock&) = delete;
+  MergeLock& operator=(const MergeLock&) = delete;
+
+ private:
+  fs::path path_;
+  int fd_ = -1;
+};
+
+// Resume, or refuse a different study, in `work` (a study directory or a shard's).
+void check_resumable(const fs::path& work, const nlohmann::json& config, bool force,
+                     const std::string& table_hash, const fs::path& results_csv, const fs::path& summary_csv,
+                     const fs::path& config_json) {
+  if (!fs::exists(work)) {
+    fs::create_directories(work);
+    return;
+  }
+  if (!fs::is_directory(work)) throw InputError(work.string() + ": exists and is not a directory");
+  const bool has_config = fs::exists(config_json);
+  nlohmann::json old_config;
+  bool same = false;
+  if (has_config) {
+    old_config = read_json_file(config_json)["config"];
+    same = old_config == config;
+  }
+  if (same) return;
+  if (!force && has_config && old_config.is_object()) {
+    nlohmann::json old_options = old_config, options = config;
+    old_options.erase("samples_content_hash");
+    options.erase("samples_content_hash");
+    if (old_options == options) {
+      const auto old_hash = old_config.value("samples_content_hash", std::string("not recorded"));
+      throw InputError(work.string() +
+                       ": holds this study of a different SampleTable (its table's content "
+                       "hash is " +
+                       old_hash + ", this table's " + table_hash +
+                       "); use --force to start over on this table, or another --out");
+    }
+  }
+  if (!force && (has_config || holds_other_than_shards(work)))
+    throw InputError(work.string() + ": holds " + (has_config ? "a different study" : "other files") +
+                     " (use --force to start this study afresh)");
+  fs::remove(results_csv);
+  fs::remove(summary_csv);
+}
+
+}  // namespace
+
 StudyResult run_study(const measure::SampleTable& table, const StudyOptions& o, const fs::path& dir,
                       bool force, const nlohmann::json& provenance) {
+  const bool sharded = o.shard.count > 1;
+  // A shard works in its own directory inside `dir`; the study's files are `dir`'s.
+  const fs::path work = sharded ? dir / shard_directory_name(o.shard) : dir;
   StudyResult res;
   res.results_csv = dir / "results.csv";
   res.summary_csv = dir / "summary.csv";
   res.config_json = dir / "study.json";
+  const fs::path work_results = work / "results.csv", work_summary = work / "summary.csv",
+                 work_config = work / "study.json";
   const auto lights = o.lights.empty() ? table.light_ids() : o.lights;
   StudyOptions opts = o;
   opts.lights = lights;
@@ -196,45 +382,10 @@ StudyResult run_study(const measure::SampleTable& table, const StudyOptions& o, 
   // The study's identity: its options and its input (a different table is a different study).
   const std::string table_hash = measure::content_hash(table);
   config["samples_content_hash"] = table_hash;
+  nlohmann::json work_config_json = config;
+  if (sharded)
+    work_config_json["shard"] = std::to_string(o.shard.index) + "/" + std::to_string(o.shard.count);
   const auto cols = header(table.channels);
-
-  // One study at a time in `dir`: a second one fails instead of interleaving its lines.
-  if (dir.has_parent_path()) fs::create_directories(dir.parent_path());
-  const OutputLock lock(dir);
-  // Resume, or refuse a different study.
-  if (fs::exists(dir)) {
-    if (!fs::is_directory(dir)) throw InputError(dir.string() + ": exists and is not a directory");
-    const bool has_config = fs::exists(res.config_json);
-    bool same = false;
-    nlohmann::json old_config;
-    if (has_config) {
-      old_config = read_json_file(res.config_json)["config"];
-      same = old_config == config;
-    }
-    if (!same) {
-      if (!force && has_config && old_config.is_object()) {
-        nlohmann::json old_options = old_config, options = config;
-        old_options.erase("samples_content_hash");
-        options.erase("samples_content_hash");
-        if (old_options == options) {
-          const auto old_hash = old_config.value("samples_content_hash", std::string("not recorded"));
-          throw InputError(dir.string() +
-                           ": holds this study of a different SampleTable (its table's content "
-                           "hash is " +
-                           old_hash + ", this table's " + table_hash +
-                           "); use --force to start over on this table, or another --out");
-        }
-      }
-      if (!force && (has_config || !fs::is_empty(dir)))
-        throw InputError(dir.string() + ": holds " + (has_config ? "a different study" : "other files") +
-                         " (use --force to start this study afresh)");
-      fs::remove(res.results_csv);
-      fs::remove(res.summary_csv);
-    }
-  } else {
-    fs::create_directories(dir);
-  }
-  write_json_atomic(res.config_json, {{"config", config}, {"provenance", provenance}});
 
   std::vector<Job> jobs;
   for (const auto& subset : light_subsets(lights))
@@ -248,41 +399,34 @@ StudyResult run_study(const measure::SampleTable& table, const StudyOptions& o, 
             jobs.push_back(j);
           }
   res.jobs = jobs.size();
+  std::vector<Job> mine;
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    if (in_shard(i, o.shard)) mine.push_back(jobs[i]);
+  res.shard_jobs = mine.size();
 
-  // Finished jobs: complete lines of results.csv (a line cut by an interruption is dropped).
-  std::set<std::string> done;
-  std::vector<std::string> kept_lines;
-  if (fs::exists(res.results_csv)) {
-    std::ifstream in(res.results_csv);
-    std::string line;
-    bool first = true;
-    while (std::getline(in, line)) {
-      if (first) {
-        first = false;
-        if (split(line, ',') != cols) throw InputError(res.results_csv.string() + ": unexpected header");
-        continue;
-      }
-      if (in.eof()) break;  // no newline: a partial line
-      if (split(line, ',').size() == cols.size()) {
-        done.insert(split(line, ',')[0]);
-        kept_lines.push_back(line);
-      }
-    }
-  }
-  {
-    // Rewrite without partial lines, then append.
-    std::string text = join(cols, ",") + "\n";
-    for (const auto& l : kept_lines) text += l + "\n";
-    write_text_atomic(res.results_csv, text);
-  }
+  // One writer at a time in `work`: a second one fails instead of interleaving its lines.
+  fs::create_directories(sharded ? dir : (dir.has_parent_path() ? dir.parent_path() : fs::path(".")));
+  const OutputLock lock(work);
+  if (sharded && fs::exists(res.config_json) &&
+      without_shard(read_json_file(res.config_json)["config"]) != config && !force)
+    throw InputError(dir.string() + ": holds a different study (use --force to start this study afresh)");
+  check_resumable(work, work_config_json, force, table_hash, work_results, work_summary, work_config);
+  write_json_atomic(work_config, {{"config", work_config_json}, {"provenance", provenance}});
+
+  // Finished jobs: this directory's rows, and (for the whole study) those of its shards.
+  std::unique_ptr<MergeLock> whole_study_lock;
+  if (!sharded && has_shards(dir)) whole_study_lock = std::make_unique<MergeLock>(dir);
+  std::map<std::string, std::string> rows = finished_rows(work_results, cols);
+  if (!sharded) rows.merge(shard_rows(dir, config, cols));
+  write_text_atomic(work_results, results_text(mine, rows, cols));
   std::vector<const Job*> pending;
-  for (const auto& j : jobs)
-    if (!done.count(j.key)) pending.push_back(&j);
-  res.done_before = jobs.size() - pending.size();
+  for (const auto& j : mine)
+    if (!rows.count(j.key)) pending.push_back(&j);
+  res.done_before = mine.size() - pending.size();
   res.run_now = pending.size();
 
-  std::ofstream out(res.results_csv, std::ios::app);
-  if (!out) throw InputError(res.results_csv.string(), 0, "", "cannot open the file to append to it");
+  std::ofstream out(work_results, std::ios::app);
+  if (!out) throw InputError(work_results.string(), 0, "", "cannot open the file to append to it");
   std::mutex mu;
   std::atomic<std::size_t> finished{res.done_before};
   const auto t0 = std::chrono::steady_clock::now();
@@ -308,7 +452,7 @@ StudyResult run_study(const measure::SampleTable& table, const StudyOptions& o, 
       std::lock_guard<std::mutex> lock(mu);
       out << join(row, ",") << "\n";
       out.flush();
-      if (!out) throw InputError(res.results_csv.string(), 0, "", "write failed (disk full?)");
+      if (!out) throw InputError(work_results.string(), 0, "", "write failed (disk full?)");
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(mu);
       if (first_error.empty()) first_error = j.key + ": " + e.what();
@@ -316,47 +460,36 @@ StudyResult run_study(const measure::SampleTable& table, const StudyOptions& o, 
     const std::size_t n = ++finished;
     if (!o.quiet) {
       std::lock_guard<std::mutex> lock(mu);
-      progress_bar(n, jobs.size(),
+      progress_bar(n, mine.size(),
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
   });
   out.close();
   if (!o.quiet) std::fprintf(stderr, "\n");
   if (!out && first_error.empty())
-    throw InputError(res.results_csv.string(), 0, "", "write failed (disk full?)");
+    throw InputError(work_results.string(), 0, "", "write failed (disk full?)");
   if (!first_error.empty()) throw ComputeError("study: a fit failed (" + first_error + ")");
 
-  // Box-and-whisker statistics per model, cost, optimiser and subset size.
-  const CsvTable t = read_csv(res.results_csv);
-  std::vector<std::string> metrics{"delta_err_p_mean", "duv_mean", "de00_mean", "err"};
-  for (const auto& c : table.channels) metrics.push_back("delta_err_p_" + c);
-  std::map<std::tuple<std::string, std::string, std::string, int>, std::map<std::string, std::vector<double>>>
-      groups;
-  for (std::size_t r = 0; r < t.row_count(); ++r) {
-    const auto key =
-        std::make_tuple(t.text(r, t.column_index("model")), t.text(r, t.column_index("cost")),
-                        t.text(r, t.column_index("optimizer")), static_cast<int>(t.number(r, "subset_size")));
-    for (const auto& m : metrics) {
-      const auto& s = t.text(r, t.column_index(m));
-      if (!s.empty()) groups[key][m].push_back(t.number(r, m));
-    }
+  // The rows in the order of the job list, whatever order the fits finished in.
+  rows = finished_rows(work_results, cols);
+  write_text_atomic(work_results, results_text(mine, rows, cols));
+  if (!sharded) {
+    write_summary(res.results_csv, res.summary_csv, table.channels);
+    res.merged = true;
+    return res;
   }
-  CsvWriter w({"model", "cost", "optimizer", "subset_size", "metric", "n", "min", "q1", "median", "q3", "max",
-               "whisker_low", "whisker_high", "outliers"});
-  w.comment(
-      "photogonio study: box-and-whisker statistics over every subset of each size [PaperVI, Fig 7, 9]");
-  w.comment("metrics evaluated on every usable sample; quartiles Hyndman-Fan type 7; whiskers 1.5 IQR");
-  for (const auto& [key, ms] : groups)
-    for (const auto& m : metrics) {
-      if (!ms.count(m)) continue;
-      const BoxStats b = box_stats(ms.at(m));
-      std::string outl;
-      for (double x : b.outliers) outl += (outl.empty() ? "" : ";") + csv_number(x);
-      w.row({std::get<0>(key), std::get<1>(key), std::get<2>(key), std::to_string(std::get<3>(key)), m,
-             std::to_string(b.n), csv_number(b.min), csv_number(b.q1), csv_number(b.median), csv_number(b.q3), csv_number(b.max),
-             csv_number(b.whisker_low), csv_number(b.whisker_high), outl});
+  // A shard: the last one to finish (every job of the study done in some shard) merges.
+  const MergeLock merge_lock(dir);
+  rows = shard_rows(dir, config, cols);
+  for (const auto& j : jobs)
+    if (!rows.count(j.key)) {
+      res.merged = false;
+      return res;
     }
-  write_text_atomic(res.summary_csv, w.str());
+  write_json_atomic(res.config_json, {{"config", config}, {"provenance", provenance}});
+  write_text_atomic(res.results_csv, results_text(jobs, rows, cols));
+  write_summary(res.results_csv, res.summary_csv, table.channels);
+  res.merged = true;
   return res;
 }
 

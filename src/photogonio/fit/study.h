@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "photogonio/fit/fit.h"
+#include "photogonio/fit/study_shard.h"
 
 namespace photogonio::fit {
 
@@ -26,6 +27,7 @@ struct StudyOptions {
   FitOptions base;                  // matrix, constraints, include_flagged, optimiser settings
   bool quiet = false;               // no progress bar
   int threads = 0;                  // 0: all cores
+  Shard shard;                      // this process's part of the job list (fit/study_shard.h)
 };
 nlohmann::json study_config_json(const StudyOptions& o);
 
@@ -42,12 +44,19 @@ struct BoxStats {
 BoxStats box_stats(std::vector<double> values);
 
 struct StudyResult {
-  std::size_t jobs = 0, done_before = 0, run_now = 0;
+  std::size_t jobs = 0;         // the whole study's
+  std::size_t shard_jobs = 0;   // this shard's (all of them without sharding)
+  std::size_t done_before = 0;  // of this shard's, finished before this run
+  std::size_t run_now = 0;
+  bool merged = false;  // results.csv and summary.csv hold the whole study
   std::filesystem::path results_csv, summary_csv, config_json;
 };
 
 // Runs (or resumes) the study in `dir` (created when absent). A `dir` holding a different
-// study is refused unless `force` (then its results are discarded).
+// study is refused unless `force` (then its results are discarded). results.csv lists the
+// jobs in the order of the job list. With a shard K/N (N > 1) the run does its share of the
+// jobs in `dir`/shard-K-of-N/ and, when every shard's jobs are done, merges them into `dir`;
+// a run without shards takes the finished jobs of `dir`'s shards of the same study as done.
 StudyResult run_study(const measure::SampleTable& table, const StudyOptions& options,
                       const std::filesystem::path& dir, bool force, const nlohmann::json& provenance);
 
