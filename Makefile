@@ -9,8 +9,12 @@ CMAKE_FLAGS ?=
 deps:
 	@bash scripts/install-deps
 
+# Ninja schedules every compile of the tree at once (the Makefile generator waits for each
+# target's dependencies); a build folder made before keeps the generator it was made with.
+GENERATOR ?= $(if $(wildcard $(BUILD)/CMakeCache.txt),,-G Ninja)
+
 configure: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+	cmake -S . -B $(BUILD) $(GENERATOR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
 
 # Everything the tests need (the library, the CLI, the tests).
 build: configure
@@ -28,7 +32,7 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 1200
 
 bench: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPHOTOGONIO_BUILD_BENCH=ON $(CMAKE_FLAGS)
+	cmake -S . -B $(BUILD) $(GENERATOR) -DCMAKE_BUILD_TYPE=Release -DPHOTOGONIO_BUILD_BENCH=ON $(CMAKE_FLAGS)
 	cmake --build $(BUILD) -j $(JOBS)
 	bash scripts/run-benchmarks $(BUILD)
 
@@ -41,7 +45,7 @@ FUZZ_SECONDS ?= 20
 FUZZ_BUILD ?= build-fuzz
 FUZZ_TARGETS = manifest setup sigmas sample_table model_json tiff merl reference_csv
 fuzz: deps
-	cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+	cmake -S . -B $(FUZZ_BUILD) $(if $(wildcard $(FUZZ_BUILD)/CMakeCache.txt),,-G Ninja) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
 	  -DPHOTOGONIO_FUZZ=ON -DPHOTOGONIO_PCH=OFF -DPHOTOGONIO_BUILD_TESTS=OFF $(CMAKE_FLAGS)
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) $(addprefix --target fuzz_,$(FUZZ_TARGETS))
 	mkdir -p $(FUZZ_BUILD)/crashes
