@@ -64,7 +64,7 @@ photogonio_test(render MODULES render)
 photogonio_test(report MODULES report simulate SLOW ReportBrowser.* ReportFigures.*)
 photogonio_test(jobs MODULES jobs)
 photogonio_test(e2e MODULES core LIBS photogonio_opencv  # render_cli_test reads EXR/PNG with OpenCV
-  SLOW FitCli.* DemoCli.* ReportCli.* ExportCli.* GonioCli.ReferenceToSamplesThenCompareTwoInstruments
+  SLOW FitCli.* FitMerlCli.* DemoCli.* ReportCli.* ExportCli.* GonioCli.ReferenceToSamplesThenCompareTwoInstruments
        GonioCli.BadInputFailsCleanly RenderCli.SameSeedGivesTheSameImageWhateverTheThreads
        SimulateRuler.CalibratingAPerturbedSetupOnTheSimulatedRulerRecoversTheTrueAngles
        SimulateRuler.WithoutTheOptionThereIsNoRulerAndBadRowsAreRefused

@@ -1,5 +1,6 @@
-// `photogonio fit SAMPLES.csv --model NAME --out FIT.json`: one model fitted to a SampleTable
-// (docs/fit.md).
+// `photogonio fit SAMPLES.csv --model NAME --out FIT.json`: one model fitted to a SampleTable, or
+// to a chosen sampling of a MERL .binary table's bins (docs/fit.md).
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -12,6 +13,7 @@
 #include "photogonio/core/output.h"
 #include "photogonio/core/provenance.h"
 #include "photogonio/fit/fit.h"
+#include "photogonio/measure/merl_samples.h"
 #include "photogonio/measure/sample_table.h"
 
 namespace {
@@ -23,12 +25,33 @@ struct FitArgs {
   std::string samples, model, cost = "m2", train_lights, matrix, fix, tie;
   bool include_flagged = false;
   cli::OptimizerArgs opt;
+  std::vector<double> merl_step{3, 3, 6};
+  double merl_max_theta = 80.0, merl_u = 0.01;
 };
+
+bool is_merl(const std::string& path) { return std::filesystem::path(path).extension() == ".binary"; }
+
+measure::SampleTable read_table(const FitArgs& a) {
+  if (!is_merl(a.samples)) return measure::read_sample_table(a.samples);
+  if (a.merl_step.size() != 3)
+    throw InputError("--merl-step", 0, "", "three steps theta_h,theta_d,phi_d expected");
+  for (double step : a.merl_step)
+    if (!(step >= 1.0 && step <= 180.0 && step == std::floor(step)))
+      throw InputError("--merl-step", 0, "", "every step must be a whole number from 1 to 180");
+  measure::MerlSampling s;
+  s.theta_h_step = static_cast<int>(a.merl_step[0]);
+  s.theta_d_step = static_cast<int>(a.merl_step[1]);
+  s.phi_d_step = static_cast<int>(a.merl_step[2]);
+  s.max_theta_deg = a.merl_max_theta;
+  s.relative_u = a.merl_u;
+  return measure::merl_sample_table(brdf::MerlTable::read(a.samples), s, a.samples);
+}
 
 const photogonio::cli::CommandSpec fit_command{
     "fit", "fit a reflectance model to a SampleTable", [](photogonio::cli::Command& cmd) {
       auto a = std::make_shared<FitArgs>();
-      cmd.add_option("samples", a->samples, "SampleTable CSV (photogonio extract)").required();
+      cmd.add_option("samples", a->samples, "SampleTable CSV (photogonio extract) or a MERL .binary table")
+          .required();
       cmd.add_option("--model", a->model,
                      "model name (photogonio brdf list) or a MODEL.json giving start values and options")
           .required();
@@ -41,6 +64,16 @@ const photogonio::cli::CommandSpec fit_command{
       cmd.add_option("--tie", a->tie,
                      "parameters tied: SOURCE=FOLLOWER, comma-separated (e.g. lobes[0].cx=lobes[0].cy)");
       cmd.add_flag("--include-flagged", a->include_flagged, "also fit samples that carry flags");
+      cmd.add_option("--merl-step", a->merl_step, "MERL: every n-th bin along theta_h,theta_d,phi_d")
+          .delimiter(',')
+          .capture_default_str();
+      cmd.add_option("--merl-max-theta", a->merl_max_theta,
+                     "MERL: leave out pairs with theta_i or theta_r above (deg)")
+          .capture_default_str()
+          .in_range(1e-9, 90);
+      cmd.add_option("--merl-u", a->merl_u, "MERL: relative standard uncertainty given to every bin")
+          .capture_default_str()
+          .positive();
       a->opt.add(cmd);
       cli::add_seed_option(cmd, a->common);
       cli::add_out_option(cmd, a->common, "the FitResult JSON to write");
@@ -52,9 +85,9 @@ const photogonio::cli::CommandSpec fit_command{
         const bool model_file = std::filesystem::exists(a->model) && !std::filesystem::is_directory(a->model);
         if (model_file) inputs.push_back(a->model);
         auto guarded = inputs;  // and the SampleTable's sidecar
-        guarded.emplace_back(a->samples + ".json");
+        if (!is_merl(a->samples)) guarded.emplace_back(a->samples + ".json");
         check_output_path(a->common.out, {a->common.force, guarded});
-        const auto table = measure::read_sample_table(a->samples);
+        const auto table = read_table(*a);
         fit::FitOptions o;
         if (model_file) {
           auto d = read_json_file(a->model);
@@ -89,9 +122,9 @@ const photogonio::cli::CommandSpec fit_command{
         p.inputs = inputs;
         p.options = fit::fit_options_json(o);
         p.seed = a->common.seed;
-        const nlohmann::json input{
-            {"samples", a->samples},
-            {"samples_provenance", table.metadata.value("provenance", nlohmann::json())}};
+        nlohmann::json input{{"samples", a->samples},
+                             {"samples_provenance", table.metadata.value("provenance", nlohmann::json())}};
+        if (is_merl(a->samples)) input["merl_sampling"] = table.metadata.at("merl_sampling");
         write_json_atomic(a->common.out,
                           fit::fit_result_json(r, {{"input", input}, {"provenance", provenance_json(p)}}));
         if (!a->common.quiet) {
