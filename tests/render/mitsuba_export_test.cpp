@@ -541,8 +541,31 @@ TEST(MitsubaExport, GgxConductorFresnelMatchesF0AtNormalIncidence) {
   ASSERT_FALSE(m.unit_fresnel);
   const std::vector<double> f0{0.9, 0.5, 0.04};
   for (std::size_t c = 0; c < 3; ++c) {
+    // Physical: n, k >= 0 and F0 = ((n-1)² + k²)/((n+1)² + k²) <= 1 as the model's.
     EXPECT_NEAR(fresnel_moeller(1.0, m.eta[c], m.k[c]), f0[c], 1e-7);
-    EXPECT_EQ(m.k[c], 0.0);
+    EXPECT_GE(m.eta[c], 0.0);
+    EXPECT_GE(m.k[c], 0.0);
+  }
+  // A dielectric with F0 = 0.9 would need n = 38: the stand-in absorbs (k > 0) instead.
+  EXPECT_GT(m.k[0], 0.5);
+  EXPECT_LT(m.eta[0], (1.0 + std::sqrt(0.9)) / (1.0 - std::sqrt(0.9)) / 10.0);
+}
+
+TEST(MitsubaExport, ConductorNearestSchlickIsNearerSchlicksCurveThanTheDielectricOfTheSameF0) {
+  for (double f0 : {0.04, 0.3, 0.6, 0.9, 0.97}) {
+    const ConductorIndex c = conductor_nearest_schlick(f0);
+    EXPECT_NEAR(fresnel_moeller(1.0, c.eta, c.k), f0, 1e-9) << f0;
+    EXPECT_GE(c.eta, 0.0);
+    EXPECT_GE(c.k, 0.0);
+    const double dielectric = (1.0 + std::sqrt(f0)) / (1.0 - std::sqrt(f0));
+    double d_conductor = 0.0, d_dielectric = 0.0;
+    for (int i = 0; i < 1000; ++i) {
+      const double cos_t = (i + 0.5) / 1000.0;
+      const double schlick = f0 + (1.0 - f0) * std::pow(1.0 - cos_t, 5);
+      d_conductor += cos_t * std::pow(fresnel_moeller(cos_t, c.eta, c.k) - schlick, 2);
+      d_dielectric += cos_t * std::pow(fresnel_moeller(cos_t, dielectric, 0.0) - schlick, 2);
+    }
+    EXPECT_LE(d_conductor, d_dielectric * (1.0 + 1e-6)) << f0;
   }
 }
 

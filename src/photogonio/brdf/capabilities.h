@@ -40,11 +40,16 @@ struct StandInRecipe {
   std::vector<MicrofacetDistribution> distributions{MicrofacetDistribution::ggx,
                                                     MicrofacetDistribution::beckmann};
   // Per model channel, the normal-incidence Fresnel reflectance F0 of the model's dielectric
-  // Fresnel term: the stand-in takes the exact Fresnel factor of η = (1 + √F0)/(1 − √F0), k = 0.
+  // Fresnel term: the stand-in takes the exact Fresnel factor of η = (1 + √F0)/(1 − √F0), k = 0
+  // (but see fresnel_schlick).
   // Empty: F = 1 (Mitsuba's material "none").
   std::vector<double> fresnel_f0;
-  // How the parameters are carried over, for the export's metadata; "{eta}" stands for the
-  // list of the stand-in's η in output channels.
+  // The model's Fresnel term is Schlick's curve of fresnel_f0 [Schlick1994]: the stand-in takes
+  // the conductor n + ik (n, k ≥ 0) with the same F0 whose exact Fresnel factor is nearest that
+  // curve, instead of the dielectric of the same F0.
+  bool fresnel_schlick = false;
+  // How the parameters are carried over, for the export's metadata; "{eta}" and "{k}" stand for
+  // the lists of the stand-in's η and k in output channels.
   std::string mapping;
 };
 

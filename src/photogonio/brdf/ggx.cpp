@@ -24,15 +24,16 @@ class Ggx final : public Model {
   std::string name() const override { return "ggx"; }
   std::unique_ptr<Model> clone() const override { return std::make_unique<Ggx>(*this); }
   bool isotropic() const override { return isotropic_ || same_values(2, 3); }
-  // Mitsuba's roughconductor ggx with the exact Fresnel factor of the dielectric whose F0 is f0.
+  // Mitsuba's roughconductor ggx with the exact Fresnel factor of a conductor whose F0 is f0.
   StandInRecipe stand_in_recipe() const override {
     StandInRecipe r;
     r.distributions = {MicrofacetDistribution::ggx};
     for (std::size_t c = 0; c < channel_count(); ++c) r.fresnel_f0.push_back(value(1, c));
+    r.fresnel_schlick = true;
     r.mapping =
-        "ggx -> blendbsdf(diffuse, roughconductor ggx); Schlick F(f0) -> exact Fresnel of eta = (1 + "
-        "sqrt f0)/(1 - sqrt f0), k = 0 (eta {eta}); alpha, weights fitted (Mitsuba's G is separable Smith, "
-        "the model's height-correlated)";
+        "ggx -> blendbsdf(diffuse, roughconductor ggx); Schlick F(f0) -> exact Fresnel of the conductor "
+        "with the same f0 nearest Schlick's curve (eta {eta}, k {k}); alpha, weights fitted (Mitsuba's G is "
+        "separable Smith, the model's height-correlated)";
     return r;
   }
 

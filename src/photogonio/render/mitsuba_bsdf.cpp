@@ -29,6 +29,49 @@ double fresnel_conductor(double cos_theta_i, double eta, double k) {
   return 0.5 * (std::norm(r_s) + std::norm(r_p));
 }
 
+ConductorIndex conductor_nearest_schlick(double f0) {
+  const double r = std::clamp(f0, 0.0, 0.999), sr = std::sqrt(r);
+  auto index = [&](double g) {
+    ConductorIndex c;
+    c.eta = g * (1.0 - r) / (1.0 + r) + (1.0 - g) * (1.0 + sr) / (1.0 - sr);
+    c.k = std::sqrt(
+        std::max(0.0, (r * (c.eta + 1.0) * (c.eta + 1.0) - (c.eta - 1.0) * (c.eta - 1.0)) / (1.0 - r)));
+    return c;
+  };
+  auto cost = [&](double g) {
+    const ConductorIndex c = index(g);
+    double sum = 0.0;
+    const int n = 256;
+    for (int i = 0; i < n; ++i) {
+      const double cos_t = (i + 0.5) / n;
+      const double d = fresnel_conductor(cos_t, c.eta, c.k) - (r + (1.0 - r) * std::pow(1.0 - cos_t, 5));
+      sum += d * d * cos_t;
+    }
+    return sum;
+  };
+  const int grid = 100;
+  int best = 0;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= grid; ++i)
+    if (const double c = cost(static_cast<double>(i) / grid); c < best_cost) {
+      best_cost = c;
+      best = i;
+    }
+  // Golden-section search between the neighbours of the best grid point [Press2007, §10.2].
+  double a = std::max(0, best - 1) / static_cast<double>(grid),
+         b = std::min(grid, best + 1) / static_cast<double>(grid);
+  const double q = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (int it = 0; it < 40; ++it) {
+    const double x1 = b - q * (b - a), x2 = a + q * (b - a);
+    if (cost(x1) < cost(x2))
+      b = x2;
+    else
+      a = x1;
+  }
+  const double g = 0.5 * (a + b);
+  return cost(g) <= best_cost ? index(g) : index(static_cast<double>(best) / grid);
+}
+
 double microfacet_d(MicrofacetDistribution d, double alpha, const Eigen::Vector3d& h) {
   const double c2 = h.z() * h.z();
   if (!(h.z() > 0.0)) return 0.0;
@@ -187,12 +230,12 @@ Eigen::ArrayXXd lobe_values(const MitsubaStandIn& s, const ComparisonPairs& pair
 
 // Fits α (and D_c, S_c) for a fixed distribution and Fresnel; returns the cost.
 double fit_alpha(MitsubaStandIn& s, const ComparisonPairs& pairs, const Eigen::ArrayXXd& target,
-                 bool no_diffuse) {
+                 bool no_diffuse, double alpha_max = 1.5) {
   auto cost_at = [&](double log_alpha) {
     s.alpha = std::exp(log_alpha);
     return solve_weights(pairs, target, lobe_values(s, pairs, target.cols()), no_diffuse, s);
   };
-  const double lo = std::log(0.002), hi = std::log(1.5);
+  const double lo = std::log(0.002), hi = std::log(alpha_max);
   const int grid = 36;
   int best = 0;
   double best_cost = std::numeric_limits<double>::infinity();
@@ -255,11 +298,62 @@ std::string join(const std::vector<double>& v) {
 
 }  // namespace
 
-StandInFit fit_mitsuba_standin(const brdf::Model& model, const Eigen::MatrixXd& to_output,
-                               std::size_t n_pairs, std::uint64_t seed) {
+namespace {
+
+// The model's f in output channels on the comparison pairs.
+Eigen::ArrayXXd output_target(const brdf::Model& model, const Eigen::MatrixXd& to_output,
+                              const ComparisonPairs& pairs) {
   const auto nc = static_cast<Eigen::Index>(model.channel_count());
   if (to_output.cols() != nc)
     throw InputError("--colour", 0, "", "the colour transform does not match the model's channels");
+  Eigen::ArrayXXd f(static_cast<Eigen::Index>(pairs.dirs.size()), nc);
+  model.eval(pairs.dirs, f);
+  const Eigen::ArrayXXd target = (f.matrix() * to_output.transpose()).array();
+  if (!target.allFinite()) throw ComputeError("the model's BRDF is not finite on the comparison directions");
+  return target;
+}
+
+bool without_diffuse(const brdf::Model& model) {
+  bool no_diffuse = has_param(model, "kd");
+  for (std::size_t c = 0; no_diffuse && c < model.channel_count(); ++c)
+    no_diffuse = model.param("kd", c) == 0.0;
+  return no_diffuse;
+}
+
+}  // namespace
+
+StandInFit fit_unit_fresnel_standin(const brdf::Model& model, const Eigen::MatrixXd& to_output,
+                                    std::size_t n_pairs, std::uint64_t seed,
+                                    MicrofacetDistribution distribution, double alpha_max) {
+  const ComparisonPairs pairs = comparison_pairs(n_pairs, seed);
+  const Eigen::ArrayXXd target = output_target(model, to_output, pairs);
+  StandInFit fit;
+  auto& s = fit.standin;
+  const auto out_c = static_cast<std::size_t>(to_output.rows());
+  s.diffuse.assign(out_c, 0.0);
+  s.specular.assign(out_c, 0.0);
+  s.distribution = distribution;
+  s.unit_fresnel = true;
+  const brdf::StandInRecipe recipe = model.stand_in_recipe();
+  if (recipe.exact_diffuse) {
+    Eigen::VectorXd kd(static_cast<Eigen::Index>(model.channel_count()));
+    for (Eigen::Index c = 0; c < kd.size(); ++c) kd[c] = model.param("kd", static_cast<std::size_t>(c));
+    const Eigen::VectorXd d = to_output * kd;
+    for (std::size_t c = 0; c < out_c; ++c) s.diffuse[c] = d[static_cast<Eigen::Index>(c)];
+    fit.exact = true;
+    fit.mapping = recipe.mapping;
+  } else {
+    fit_alpha(s, pairs, target, without_diffuse(model), alpha_max);
+    fit.mapping = "diffuse + " + distribution_name(distribution) +
+                  " microfacet lobe without Fresnel factor, weights and alpha fitted by least squares";
+  }
+  fit.relative_error = relative_error(s, pairs, target);
+  return fit;
+}
+
+StandInFit fit_mitsuba_standin(const brdf::Model& model, const Eigen::MatrixXd& to_output,
+                               std::size_t n_pairs, std::uint64_t seed) {
+  const auto nc = static_cast<Eigen::Index>(model.channel_count());
   const Eigen::Index out_c = to_output.rows();
   StandInFit fit;
   auto& s = fit.standin;
@@ -267,10 +361,7 @@ StandInFit fit_mitsuba_standin(const brdf::Model& model, const Eigen::MatrixXd& 
   s.specular.assign(static_cast<std::size_t>(out_c), 0.0);
 
   const ComparisonPairs pairs = comparison_pairs(n_pairs, seed);
-  Eigen::ArrayXXd f(static_cast<Eigen::Index>(pairs.dirs.size()), nc);
-  model.eval(pairs.dirs, f);
-  const Eigen::ArrayXXd target = (f.matrix() * to_output.transpose()).array();
-  if (!target.allFinite()) throw ComputeError("the model's BRDF is not finite on the comparison directions");
+  const Eigen::ArrayXXd target = output_target(model, to_output, pairs);
 
   const brdf::StandInRecipe recipe = model.stand_in_recipe();
   if (recipe.exact_diffuse) {
@@ -290,8 +381,14 @@ StandInFit fit_mitsuba_standin(const brdf::Model& model, const Eigen::MatrixXd& 
     const Eigen::VectorXd f0 = Eigen::Map<const Eigen::VectorXd>(recipe.fresnel_f0.data(), nc);
     s.unit_fresnel = false;
     for (double x : output_f0(f0, to_output)) {
-      s.eta.push_back((1.0 + std::sqrt(x)) / (1.0 - std::sqrt(x)));  // inverse of f0 = ((η−1)/(η+1))²
-      s.k.push_back(0.0);
+      if (recipe.fresnel_schlick) {
+        const ConductorIndex c = conductor_nearest_schlick(x);
+        s.eta.push_back(c.eta);
+        s.k.push_back(c.k);
+      } else {
+        s.eta.push_back((1.0 + std::sqrt(x)) / (1.0 - std::sqrt(x)));  // inverse of f0 = ((η−1)/(η+1))²
+        s.k.push_back(0.0);
+      }
     }
   }
   const std::vector<MicrofacetDistribution>& candidates = recipe.distributions;
@@ -299,11 +396,10 @@ StandInFit fit_mitsuba_standin(const brdf::Model& model, const Eigen::MatrixXd& 
   fit.mapping = recipe.mapping;
   if (const auto at = fit.mapping.find("{eta}"); at != std::string::npos)
     fit.mapping.replace(at, 5, join(s.eta));
+  if (const auto at = fit.mapping.find("{k}"); at != std::string::npos) fit.mapping.replace(at, 3, join(s.k));
 
   // A model whose diffuse part is zero (a metal) stays a pure roughconductor.
-  bool no_diffuse = has_param(model, "kd");
-  for (std::size_t c = 0; no_diffuse && c < model.channel_count(); ++c)
-    no_diffuse = model.param("kd", c) == 0.0;
+  const bool no_diffuse = without_diffuse(model);
   double best_cost = std::numeric_limits<double>::infinity();
   MitsubaStandIn best;
   for (auto d : candidates) {

@@ -41,6 +41,17 @@ struct MitsubaStandIn {
 // Unpolarised Fresnel reflectance of a conductor with complex index η + ik at cos θ_i
 // ([Born1999, §14.2]; complex-angle form of the Fresnel equations).
 double fresnel_conductor(double cos_theta_i, double eta, double k);
+// The conductor n + ik (n, k ≥ 0) whose normal-incidence reflectance ((n−1)² + k²)/((n+1)² + k²)
+// is f0 (clamped to [0, 0.999]) and whose Fresnel factor is nearest Schlick's curve
+// f0 + (1 − f0)(1 − cosθ)⁵ [Schlick1994] in least squares over cosθ ∈ [0, 1] weighted by cosθ.
+// The search runs along [Gulbrandsen2014]'s family of that f0: n = g(1 − r)/(1 + r) +
+// (1 − g)(1 + √r)/(1 − √r), k = √((r(n + 1)² − (n − 1)²)/(1 − r)), g ∈ [0, 1] (g = 0: the
+// dielectric of that f0).
+struct ConductorIndex {
+  double eta = 1.5, k = 0.0;
+};
+ConductorIndex conductor_nearest_schlick(double f0);
+
 // Microfacet distribution D(h) and Smith masking G₁(w, h) as Mitsuba 3 evaluates them
 // ([Walter2007, Eq 25, 27, 33, 34]; isotropic).
 double microfacet_d(MicrofacetDistribution d, double alpha, const Eigen::Vector3d& h);
@@ -71,11 +82,19 @@ struct StandInFit {
 
 // Fits the stand-in to `model` seen through `to_output` (output channels × model channels: the
 // colour transform, identity for camera channels): the Fresnel factor and distribution follow
-// the model's own recipe (brdf::Model::stand_in_recipe: ggx → GGX with η = (1 + √f0)/(1 − √f0),
-// k = 0; cook-torrance → Beckmann with its η; ward → Beckmann, F = 1; lambert → diffuse,
-// exact); for the others both distributions are tried with F = 1. α is searched (log grid + golden section),
-// and D_c, S_c are the non-negative weighted linear least-squares solution for each α.
+// the model's own recipe (brdf::Model::stand_in_recipe: ggx → GGX with the conductor of its f0
+// nearest Schlick's curve (conductor_nearest_schlick); cook-torrance → Beckmann with its η; ward → Beckmann,
+// F = 1; lambert → diffuse, exact); for the others both distributions are tried with F = 1. α is searched
+// (log grid + golden section), and D_c, S_c are the non-negative weighted linear least-squares solution for
+// each α.
 StandInFit fit_mitsuba_standin(const brdf::Model& model, const Eigen::MatrixXd& to_output, std::size_t pairs,
                                std::uint64_t seed);
+
+// The same least-squares fit with the Fresnel factor fixed at 1 and one given distribution, α
+// searched up to alpha_max (a renderer whose lobe is colour × D G₁ G₁ / (4 cosθ_l cosθ_v), e.g.
+// Cycles' Glossy BSDF, whose roughness r gives α = r² ≤ 1). Lambert maps exactly.
+StandInFit fit_unit_fresnel_standin(const brdf::Model& model, const Eigen::MatrixXd& to_output,
+                                    std::size_t pairs, std::uint64_t seed,
+                                    MicrofacetDistribution distribution, double alpha_max);
 
 }  // namespace photogonio::render
