@@ -38,7 +38,7 @@ struct ExportArgs {
   std::vector<double> light_dir;
   double strength = 1.0;
   int width = 512, height = 512, spp = 64, bounces = 3;
-  std::string colour_mode = "camera";
+  std::string colour_mode = "srgb";
   std::string matrix;
   std::size_t pairs = 16384;
   bool background = true;
@@ -90,6 +90,9 @@ void run_export(const ExportArgs& a) {
   const auto model = brdf::load_model(a.model);
   std::optional<colour::ColourMatrix> matrix;
   if (!a.matrix.empty()) matrix = colour::read_matrix_json(a.matrix);
+  // Without --matrix, the run's M̂ when the model sits in a run directory.
+  if (!matrix)
+    if (auto run = render::run_matrix_beside(a.model, model->channels())) matrix = std::move(run->matrix);
   const auto colour =
       render::make_colour_transform(render::parse_colour_mode(a.colour_mode), model->channels(), matrix);
   o.colour_space = colour.mode == render::ColourMode::camera
@@ -172,7 +175,9 @@ const photogonio::cli::CommandSpec export_mitsuba_command{
       cmd.add_option("--bounces", a->bounces, "path length (1 = direct light only)")
           .capture_default_str()
           .at_least(1);
-      cmd.add_option("--colour", a->colour_mode, "camera | srgb (needs --matrix)").capture_default_str();
+      cmd.add_option("--colour", a->colour_mode,
+                     "srgb (display colour: M̂ of --matrix or the run's camera_to_xyz.json) | camera")
+          .capture_default_str();
       cmd.add_option("--matrix", a->matrix, "the camera's M.json (M̂: camera channels → XYZ)");
       cmd.add_option("--pairs", a->pairs, "direction pairs for fitting the stand-in")
           .capture_default_str()

@@ -44,7 +44,7 @@ struct RenderArgs {
   std::string setup;
   int width = 512, height = 512, spp = 64, bounces = 3, threads = 0;
   std::string sampling = "mis";
-  std::string colour_mode = "camera";
+  std::string colour_mode = "srgb";
   std::string matrix;
   std::string camera = "rgb";
   std::string spd = "A";
@@ -119,6 +119,9 @@ void run_render(const RenderArgs& a) {
       builtin ? builtin : render::load_reflectance(a.material);
   const render::Scene probe = make(truth);
   display.exposure = std::pow(2.0, a.exposure_ev) / probe.white_radiance();
+  // Without --matrix, the run's M̂ when the material sits in a run directory.
+  if (!matrix)
+    if (auto run = render::run_matrix_beside(a.material, truth->channels())) matrix = std::move(run->matrix);
   const auto colour = render::make_colour_transform(mode, truth->channels(), matrix);
   nlohmann::json meta{{"scene", a.scene},
                       {"lighting", probe.environment ? probe.environment->description() : a.light},
@@ -213,7 +216,9 @@ const photogonio::cli::CommandSpec render_command{
           .at_least(1);
       cmd.add_option("--sampling", a->sampling, "mis | material | light").capture_default_str();
       cmd.add_option("--threads", a->threads, "threads (0 = all cores)").capture_default_str().at_least(0);
-      cmd.add_option("--colour", a->colour_mode, "camera | srgb (needs --matrix)").capture_default_str();
+      cmd.add_option("--colour", a->colour_mode,
+                     "srgb (display colour: M̂ of --matrix or the run's camera_to_xyz.json) | camera")
+          .capture_default_str();
       cmd.add_option("--matrix", a->matrix, "the camera's M.json (M̂: camera channels → XYZ)");
       cmd.add_option("--camera", a->camera, "built-in materials: rgb | generic | SSF.csv")
           .capture_default_str();

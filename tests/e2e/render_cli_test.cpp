@@ -53,6 +53,38 @@ TEST(RenderCli, LambertSphereInAUniformEnvironmentIsAlbedoTimesRadiance) {
   EXPECT_NE(read_text(dir / "a.json").find("\"seed\": 5"), std::string::npos);
 }
 
+TEST(RenderCli, DefaultIsDisplayColourThroughTheRunsMatrix) {
+  // A run directory: the model beside camera_to_xyz.json with M̂ = 2 × the sRGB matrix
+  // [IEC61966-2-1:1999]. Its white 2·(D65) is D65 after normalisation (no adaptation), so linear
+  // sRGB = (XYZ → sRGB)·M̂·c = 2c up to the four-digit matrices' product (1e-3).
+  const auto dir = temp_dir("render_cli_display");
+  std::ofstream(dir / "lambert.json") << R"({"model":"lambert","params":{"kd":[0.2,0.5,0.8]}})";
+  std::ofstream(dir / "camera_to_xyz.json")
+      << R"({"channels":["r","g","b"],"to_xyz":[[0.8248,0.7152,0.361],[0.4252,1.4304,0.1444],)"
+      << R"([0.0386,0.2384,1.901]]})";
+  const auto r = run_cli("render " + q(dir / "lambert.json") +
+                         " --light uniform --strength 2 --sampling material --width 16 --height 16 --spp 2 "
+                         "--quiet --out " +
+                         q(dir / "a.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const cv::Mat exr = cv::imread((dir / "a.exr").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(exr.type(), CV_32FC3);
+  const double rho[3] = {0.2, 0.5, 0.8};
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(exr.at<cv::Vec3f>(8, 8)[2 - c], 2.0 * 2.0 * rho[c], 4e-3 * rho[c]) << c;
+  EXPECT_EQ(read_json(dir / "a.json").at("colour").at("mode"), "srgb");
+  // --colour camera keeps the channels.
+  ASSERT_EQ(
+      run_cli("render " + q(dir / "lambert.json") +
+              " --colour camera --light uniform --strength 2 --sampling material --width 16 --height 16 "
+              "--spp 2 --quiet --out " +
+              q(dir / "b.png"))
+          .exit_code,
+      0);
+  const cv::Mat cam = cv::imread((dir / "b.exr").string(), cv::IMREAD_UNCHANGED);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(cam.at<cv::Vec3f>(8, 8)[2 - c], 2.0 * rho[c], 1e-5) << c;
+}
+
 TEST(RenderCli, SameSeedGivesTheSameImageWhateverTheThreads) {
   const auto dir = temp_dir("render_cli_seed");
   std::ofstream(dir / "ward.json")

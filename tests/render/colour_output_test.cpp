@@ -48,7 +48,16 @@ TEST(SrgbMode, CameraWhiteBecomesSrgbWhiteThroughBradford) {
   const Eigen::Vector3d white = t.to_output * Eigen::Vector3d::Ones();
   EXPECT_NEAR(white.x() / white.y(), 1.0, 1e-3);
   EXPECT_NEAR(white.z() / white.y(), 1.0, 1e-3);
-  EXPECT_THROW(make_colour_transform(ColourMode::srgb, m.channels, std::nullopt), InputError);
+}
+
+TEST(SrgbMode, WithoutAMatrixThreeChannelsAreTakenAsLinearSrgb) {
+  const auto t = make_colour_transform(ColourMode::srgb, {"r", "g", "b"}, std::nullopt);
+  EXPECT_EQ((t.to_output - Eigen::MatrixXd::Identity(3, 3)).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_FALSE(t.assumption.empty());
+  const auto grey = make_colour_transform(ColourMode::srgb, {"y"}, std::nullopt);
+  EXPECT_EQ(grey.output_channels(), 3);
+  EXPECT_EQ((grey.to_output - Eigen::MatrixXd::Ones(3, 1)).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_THROW(make_colour_transform(ColourMode::srgb, {"a", "b", "c", "d"}, std::nullopt), InputError);
 }
 
 TEST(Environment, DensityIntegratesToOneAndSamplesFollowIt) {

@@ -41,6 +41,16 @@ double srgb_encode(double v) {
 
 ColourMode parse_colour_mode(const std::string& name) { return parse_enum<ColourMode>(name, "--colour"); }
 
+std::optional<RunMatrix> run_matrix_beside(const std::filesystem::path& material,
+                                           const std::vector<std::string>& channels) {
+  std::error_code ec;
+  const auto path = material.parent_path() / "camera_to_xyz.json";
+  if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
+  auto m = colour::read_matrix_json(path);
+  if (m.channels != channels) return std::nullopt;
+  return RunMatrix{std::move(m), path};
+}
+
 nlohmann::json ColourTransform::to_json() const {
   nlohmann::json j{{"mode", std::string(enum_name(mode))},
                    {"channels", channels},
@@ -92,8 +102,13 @@ ColourTransform make_colour_transform(ColourMode mode, const std::vector<std::st
       t.assumption = "no colour matrix: for CIELAB the camera channels are taken as linear sRGB (D65)";
     return t;
   }
-  if (!matrix)
-    throw InputError("--matrix", 0, "", "--colour srgb needs the camera's colour matrix (M.json, M̂)");
+  if (!matrix) {
+    // No M̂: the camera channels are taken as linear sRGB already (a grey channel as R = G = B).
+    t.to_output = n == 3 ? Eigen::MatrixXd(Eigen::MatrixXd::Identity(3, 3)) : Eigen::MatrixXd::Ones(3, 1);
+    t.description = "linear sRGB (D65): no colour matrix, the camera channels taken as linear sRGB";
+    t.assumption = "no colour matrix: the camera channels are taken as linear sRGB (D65)";
+    return t;
+  }
   const colour::XYZ d65{0.95047, 1.0, 1.08883};  // D65 white, 2° observer, Y = 1 [CIE015:2018, Table 11.3]
   const colour::XYZ src{w.x() / w.y(), 1.0, w.z() / w.y()};
   const Eigen::Matrix3d adapt = bradford_adaptation(src, d65);

@@ -2,6 +2,7 @@
 // From rendered channels to pictures: the output colour space (camera channels, or linear sRGB
 // through M̂ and a Bradford chromatic adaptation to D65), CIELAB for ΔE00, tone mapping and
 // the 8-bit sRGB encoding.
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,7 +37,8 @@ constexpr EnumTable<ColourMode> enum_table(ColourMode) { return {"colour mode", 
 //    were linear sRGB; XYZ for ΔE00 through M̂ when a matrix is given, else through the sRGB
 //    matrix (the channels taken as linear sRGB; `assumption` says so).
 //  - srgb: XYZ = M̂ c; the camera white (M̂ · 1: a perfect white diffuser, all channels 1 in
-//    radiance-factor units) is adapted to D65 by Bradford, then XYZ → linear sRGB.
+//    radiance-factor units) is adapted to D65 by Bradford, then XYZ → linear sRGB. Without M̂
+//    (1 or 3 channels) the channels are taken as linear sRGB: output = c (grey: R = G = B = c).
 struct ColourTransform {
   ColourMode mode = ColourMode::camera;
   std::vector<std::string> channels;
@@ -52,6 +54,15 @@ struct ColourTransform {
 ColourTransform make_colour_transform(ColourMode mode, const std::vector<std::string>& channels,
                                       const std::optional<colour::ColourMatrix>& matrix);
 ColourMode parse_colour_mode(const std::string& name);  // "camera" | "srgb"
+
+// The run's M̂ for a material file: camera_to_xyz.json in the file's directory (where `run` and
+// `demo` write it beside the FIT JSONs), when it exists and its channels are the material's.
+struct RunMatrix {
+  colour::ColourMatrix matrix;
+  std::filesystem::path path;
+};
+std::optional<RunMatrix> run_matrix_beside(const std::filesystem::path& material,
+                                           const std::vector<std::string>& channels);
 
 // Output-space linear image: out(x, y, k) = to_output · c(x, y).
 std::vector<float> to_output_space(const RenderImage& img, const ColourTransform& t);
