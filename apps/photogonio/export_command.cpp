@@ -2,7 +2,8 @@
 // material (its Mitsuba stand-in, with the stand-in's error); `photogonio export merl` is the
 // same command as `photogonio merl export`; `photogonio export alta IN --out F` writes ALTA's
 // text data format of a SampleTable or a tabulated model; `photogonio export brdf-explorer
-// MODEL.json --out F.brdf` the model as a Disney BRDF Explorer shader.
+// MODEL.json --out F.brdf` the model as a Disney BRDF Explorer shader; `photogonio export blender
+// MODEL_OR_FIT.json --out scene.py` a Blender (Cycles) scene script with the model's stand-in.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -18,8 +19,10 @@
 #include "photogonio/core/error.h"
 #include "photogonio/core/output.h"
 #include "photogonio/core/provenance.h"
+#include "photogonio/geometry/setup.h"
 #include "photogonio/measure/alta_export.h"
 #include "photogonio/measure/sample_table.h"
+#include "photogonio/render/blender_export.h"
 #include "photogonio/render/brdf_explorer_export.h"
 #include "photogonio/render/display_colour.h"
 #include "photogonio/render/image_output.h"
@@ -190,6 +193,172 @@ const photogonio::cli::CommandSpec export_mitsuba_command{
       cmd.callback([a] { run_export(*a); });
     }};
 
+struct BlenderArgs {
+  cli::CommonOptions common;
+  std::string model;
+  std::string scene = "sphere";
+  std::string setup;
+  std::string light = "studio";
+  std::string light_id;
+  std::vector<double> light_dir;
+  double strength = 1.0;
+  int width = 512, height = 512, spp = 64, bounces = 3, error_spp = 16, error_width = 128;
+  std::string colour_mode = "srgb";
+  std::string matrix;
+  std::size_t pairs = 16384;
+  bool background = true;
+};
+
+void run_blender(const BlenderArgs& a) {
+  const fs::path out = a.common.out;
+  if (out.extension() != ".py")
+    throw InputError(out.string(), 0, "--out", "the Blender script's --out must end in .py");
+  std::vector<fs::path> inputs{a.model};
+  for (const auto& s : {a.setup, a.matrix, fs::path(a.light).has_extension() ? a.light : std::string()})
+    if (!s.empty()) inputs.push_back(s);
+  check_output_path(out, {a.common.force, inputs});
+  if (a.pairs < 256) throw InputError("--pairs", 0, "", "at least 256 direction pairs are needed");
+  const std::string scene_name = a.scene == "test-object" ? "object" : a.scene;
+
+  std::shared_ptr<const brdf::Model> model = brdf::load_model(a.model);
+  std::optional<colour::ColourMatrix> matrix;
+  std::string matrix_source;
+  if (!a.matrix.empty()) {
+    matrix = colour::read_matrix_json(a.matrix);
+    matrix_source = a.matrix;
+  } else if (auto run = render::run_matrix_beside(a.model, model->channels())) {
+    matrix = run->matrix;
+    matrix_source = run->path.string();
+  }
+  const auto colour =
+      render::make_colour_transform(render::parse_colour_mode(a.colour_mode), model->channels(), matrix);
+  std::optional<geometry::Setup> setup;
+  if (!a.setup.empty()) setup = geometry::load_setup(a.setup);
+
+  render::SceneOptions so;
+  so.width_px = a.width;
+  so.height_px = a.height;
+  so.lighting.kind = a.light;
+  so.lighting.strength = a.strength;
+  so.lighting.light_id = a.light_id;
+  if (!a.light_dir.empty()) {
+    if (a.light_dir.size() != 3) throw InputError("--light-dir", 0, "", "three numbers x,y,z expected");
+    so.lighting.direction = Eigen::Vector3d(a.light_dir[0], a.light_dir[1], a.light_dir[2]);
+  }
+  auto make_with = [&](const render::SceneOptions& opt) {
+    return [&, opt](std::shared_ptr<const render::Reflectance> m) {
+      return render::make_scene(scene_name, std::move(m), opt, setup ? &*setup : nullptr);
+    };
+  };
+  const render::Scene scene = make_with(so)(std::make_shared<render::ModelReflectance>(model, model->name()));
+
+  const auto fit = render::fit_blender_standin(*model, colour.to_output, a.pairs, a.common.seed);
+  // The stand-in's error in the scene, on photogonio's renders at most error_width pixels wide.
+  render::SceneOptions eo = so;
+  // (the scene's own camera size: the cylinder keeps the setup camera's aspect, not --height)
+  const int w = scene.camera.width_px, h = scene.camera.height_px;
+  const double k = std::min(1.0, static_cast<double>(a.error_width) / std::max(w, h));
+  eo.width_px = std::max(8, static_cast<int>(std::lround(w * k)));
+  eo.height_px = std::max(8, static_cast<int>(std::lround(h * k)));
+  render::RenderOptions ro;
+  ro.samples_per_pixel = a.error_spp;
+  ro.max_bounces = a.bounces;
+  ro.seed = a.common.seed;
+  ro.environment_background = a.background;
+  render::BlenderSceneOptions o;
+  o.scene_error = render::standin_scene_error(model, fit, colour, make_with(eo), ro);
+  o.spp = a.spp;
+  o.bounces = a.bounces;
+  o.seed = a.common.seed;
+  o.background = a.background;
+  o.uniform_world = a.light == "uniform";
+  o.exposure = 1.0 / scene.white_radiance();
+  o.colour_space = colour.mode == render::ColourMode::camera
+                       ? "the model's camera channels, written unchanged"
+                       : colour.description + (matrix_source.empty() ? "" : " (M̂: " + matrix_source + ")");
+  o.material_description = a.model + " (" + model->name() + ")";
+  Provenance prov{cli::invocation(), inputs, {}, a.common.seed};
+  prov.options = {{"scene", scene_name},      {"light", a.light},          {"strength", a.strength},
+                  {"width", a.width},         {"height", a.height},        {"spp", a.spp},
+                  {"bounces", a.bounces},     {"colour", a.colour_mode},   {"pairs", a.pairs},
+                  {"error_spp", a.error_spp}, {"background", a.background}};
+  o.provenance = provenance_json(prov);
+  write_text_atomic(out, render::blender_script(fit, scene, colour, o));
+
+  const auto& e = o.scene_error;
+  if (a.common.json) {
+    std::cout << nlohmann::json{{"script", out.string()},
+                                {"mapping", fit.mapping},
+                                {"exact", fit.exact},
+                                {"relative_error", fit.relative_error},
+                                {"scene_delta_e00_mean", e.delta_e00_mean},
+                                {"scene_delta_e00_p95", e.delta_e00_p95},
+                                {"alpha", fit.standin.alpha},
+                                {"roughness", render::cycles_roughness(fit.standin.alpha)},
+                                {"diffuse", fit.standin.diffuse},
+                                {"glossy", fit.standin.specular},
+                                {"colour", o.colour_space}}
+                     .dump(2)
+              << "\n";
+  } else if (!a.common.quiet) {
+    std::cout << "stand-in: " << fit.mapping << "\n"
+              << "stand-in relative error: " << 100.0 * fit.relative_error << " %"
+              << (fit.exact ? " (exact mapping)" : "") << "\n"
+              << "stand-in error in the scene: mean CIEDE2000 " << e.delta_e00_mean << " (95th percentile "
+              << e.delta_e00_p95 << "; photogonio renders, " << e.width << " x " << e.height << " px, "
+              << e.spp << " spp)\n"
+              << "wrote " << out.string() << " (render: blender -b -P " << out.string()
+              << " -- --render out.png)\n";
+  }
+}
+
+const photogonio::cli::CommandSpec export_blender_command{
+    "export blender",
+    "write a Blender (Cycles) Python script of a scene with the model's stand-in material and its error",
+    [](photogonio::cli::Command& cmd) {
+      auto a = std::make_shared<BlenderArgs>();
+      cmd.add_option("model", a->model, "MODEL.json or a FIT JSON (its model)").required();
+      cli::add_out_option(cmd, a->common, "scene.py (run: blender -b -P scene.py -- --render out.png)");
+      cmd.add_option("--scene", a->scene, "sphere | object (= test-object) | cylinder").capture_default_str();
+      cmd.add_option("--setup", a->setup, "setup TOML for --scene cylinder (default: the built-in one)");
+      cmd.add_option("--light", a->light,
+                     "studio | uniform | point | directional | setup (cylinder) | an .exr/.hdr map")
+          .capture_default_str();
+      cmd.add_option("--light-id", a->light_id, "with --light setup: which light of the setup");
+      cmd.add_option("--light-dir", a->light_dir, "point/directional light direction x,y,z").delimiter(',');
+      cmd.add_option("--strength", a->strength, "radiance scale of the lighting")
+          .capture_default_str()
+          .at_least(0);
+      cmd.add_option("--width", a->width, "image width (px)").capture_default_str().in_range(1, 16384);
+      cmd.add_option("--height", a->height, "image height (px; the cylinder keeps the camera's aspect)")
+          .capture_default_str()
+          .in_range(1, 16384);
+      cmd.add_option("--spp", a->spp, "Cycles samples per pixel").capture_default_str().at_least(1);
+      cmd.add_option("--bounces", a->bounces, "path length (1 = direct light only)")
+          .capture_default_str()
+          .at_least(1);
+      cmd.add_option("--colour", a->colour_mode,
+                     "srgb (display colour: M̂ of --matrix or the run's camera_to_xyz.json) | camera")
+          .capture_default_str();
+      cmd.add_option("--matrix", a->matrix, "the camera's M.json (M̂: camera channels → XYZ)");
+      cmd.add_option("--pairs", a->pairs, "direction pairs for fitting the stand-in")
+          .capture_default_str()
+          .at_least(1);
+      cmd.add_option("--error-spp", a->error_spp, "samples per pixel of the renders that measure the error")
+          .capture_default_str()
+          .at_least(1);
+      cmd.add_option("--error-width", a->error_width, "longest side (px) of those renders")
+          .capture_default_str()
+          .in_range(8, 4096);
+      cmd.add_flag("!--no-background", a->background,
+                   "transparent film instead of the world behind the shape");
+      cli::add_force_option(cmd, a->common);
+      cli::add_quiet_option(cmd, a->common);
+      cli::add_json_option(cmd, a->common);
+      cli::add_seed_option(cmd, a->common);
+      cmd.callback([a] { run_blender(*a); });
+    }};
+
 struct AltaArgs {
   cli::CommonOptions common;
   std::string input;
@@ -281,6 +450,7 @@ void photogonio::cli::register_export(Registry& r) {
   r.add(export_mitsuba_command);
   r.add(export_alta_command);
   r.add(export_brdf_explorer_command);
+  r.add(export_blender_command);
   // The MERL export under the export group: the same options and behaviour as `merl export`
   // (looked up when the tree is built, after every command is registered).
   r.add({"export merl", "tabulate a 3-channel model into a MERL .binary table (= merl export)",

@@ -62,6 +62,7 @@ class LambertReflectance final : public Reflectance {
   const std::vector<std::string>& channels() const override { return channels_; }
   void eval(const Eigen::Vector3d& l, const Eigen::Vector3d& v, double* f_out) const override;
   std::string description() const override;
+  double albedo(std::size_t c) const { return albedo_.size() == 1 ? albedo_[0] : albedo_[c]; }
 
  private:
   std::vector<std::string> channels_;

@@ -38,6 +38,9 @@ class Sphere final : public Shape {
  public:
   Sphere(Eigen::Vector3d centre, double radius, int material);
   bool intersect(const Ray& ray, double t_min, Hit& hit) const override;
+  const Eigen::Vector3d& centre() const { return centre_; }
+  double radius() const { return radius_; }
+  int material() const { return material_; }
 
  private:
   Eigen::Vector3d centre_;
@@ -57,6 +60,10 @@ class Cylinder final : public Shape {
  public:
   Cylinder(double radius, double half_height, int base_material, std::vector<CylinderBand> bands);
   bool intersect(const Ray& ray, double t_min, Hit& hit) const override;
+  double radius() const { return radius_; }
+  double half_height() const { return half_height_; }
+  int base_material() const { return base_material_; }
+  const std::vector<CylinderBand>& bands() const { return bands_; }
 
  private:
   double radius_, half_height_;
@@ -79,6 +86,7 @@ class Mesh final : public Shape {
   bool intersect(const Ray& ray, double t_min, Hit& hit) const override;
   bool occluded(const Ray& ray, double t_min, double t_max) const override;
   const TriangleMesh& mesh() const { return mesh_; }
+  int material() const { return material_; }
 
  private:
   struct Node {
