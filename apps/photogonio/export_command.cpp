@@ -265,6 +265,9 @@ void run_blender(const BlenderArgs& a) {
   ro.max_bounces = a.bounces;
   ro.seed = a.common.seed;
   ro.environment_background = a.background;
+  // The lighting's own sampling for direct light: both renders then use the same directions,
+  // so that their difference is the BRDFs' and not Monte Carlo noise.
+  ro.sampling = render::Sampling::light;
   render::BlenderSceneOptions o;
   o.scene_error = render::standin_scene_error(model, fit, colour, make_with(eo), ro);
   o.spp = a.spp;

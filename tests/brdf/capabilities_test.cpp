@@ -99,7 +99,9 @@ TEST(StandInRecipe, FollowsEachModelsPhysics) {
   const auto ggx = model_from(R"({"model":"ggx","params":{"f0":[0.04,0.5,0.9]}})")->stand_in_recipe();
   EXPECT_EQ(ggx.distributions, std::vector<MicrofacetDistribution>{MicrofacetDistribution::ggx});
   EXPECT_EQ(ggx.fresnel_f0, (std::vector<double>{0.04, 0.5, 0.9}));
+  EXPECT_TRUE(ggx.fresnel_schlick);  // Schlick's curve, not a dielectric's Fresnel
   const auto ct = model_from(R"({"model":"cook-torrance","params":{"eta":1.5}})")->stand_in_recipe();
+  EXPECT_FALSE(ct.fresnel_schlick);  // the exact dielectric Fresnel of the model's η
   EXPECT_EQ(ct.distributions, std::vector<MicrofacetDistribution>{MicrofacetDistribution::beckmann});
   ASSERT_EQ(ct.fresnel_f0.size(), 3u);
   EXPECT_NEAR(ct.fresnel_f0[0], 0.04, 1e-15);  // ((1.5 − 1)/(1.5 + 1))²

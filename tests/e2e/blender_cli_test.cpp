@@ -107,6 +107,13 @@ TEST(BlenderCli, GgxSphereIsWithinTheStatedError) {
        "--scene sphere --width 48 --height 48 --light-dir -0.4,0.5,0.77"});
 }
 
+TEST(BlenderCli, GgxTestObjectIsWithinTheStatedError) {
+  if (!have_blender()) GTEST_SKIP() << "blender is not installed: the Cycles render test is skipped";
+  render_both_and_compare(
+      {"object", R"({"model":"ggx","params":{"kd":[0.05,0.1,0.2],"f0":[0.9,0.7,0.4],"alpha":0.25}})",
+       "--scene object --width 64 --height 64"});
+}
+
 TEST(BlenderCli, WardOnTheSetupsCylinderIsWithinTheStatedError) {
   if (!have_blender()) GTEST_SKIP() << "blender is not installed: the Cycles render test is skipped";
   render_both_and_compare({"cylinder",
