@@ -42,6 +42,43 @@ TEST(ThinFilm, NormalIncidenceMatchesTheClosedFormOfTwoInterfaces) {
   EXPECT_NEAR(thin_film_reflectance(500.0, c0, n1, 0.0, n2), 0.5 * (rs * rs + rp * rp), 1e-12);
 }
 
+TEST(TwoFilms, ReduceToOneFilmAndMatchTheQuarterWaveStack) {
+  const double n1 = 2.45, n2 = 1.45, n3 = 1.58;
+  for (double cos0 : {1.0, std::cos(deg_to_rad(40.0)), std::cos(deg_to_rad(75.0))})
+    for (double wl : {420.0, 550.0, 700.0}) {
+      // An inner film of zero thickness: the outer film alone on the substrate.
+      EXPECT_NEAR(two_film_reflectance(wl, cos0, n1, 110.0, n2, 0.0, n3),
+                  thin_film_reflectance(wl, cos0, n1, 110.0, n3), 1e-12);
+      // An outer film of zero thickness: the inner film alone.
+      EXPECT_NEAR(two_film_reflectance(wl, cos0, n1, 0.0, n2, 260.0, n3),
+                  thin_film_reflectance(wl, cos0, n2, 260.0, n3), 1e-12);
+      // Two films of one index: one film of their summed thickness.
+      EXPECT_NEAR(two_film_reflectance(wl, cos0, n2, 100.0, n2, 160.0, n3),
+                  thin_film_reflectance(wl, cos0, n2, 260.0, n3), 1e-12);
+    }
+  // Two quarter-wave films at normal incidence: each turns the admittance Y below it into n²/Y,
+  // so Y = n1² n3 / n2² and R = ((1 − Y)/(1 + Y))² ([Born1999, §1.6.4]).
+  const double wl = 560.0;
+  const double y = n1 * n1 * n3 / (n2 * n2);
+  EXPECT_NEAR(two_film_reflectance(wl, 1.0, n1, wl / (4.0 * n1), n2, wl / (4.0 * n2), n3),
+              std::pow((1.0 - y) / (1.0 + y), 2), 1e-12);
+}
+
+TEST(BuiltinMaterials, PearlStackTurnsItsHueWithAngleUnlikeOneFilm) {
+  // The lobe's reflectance at normal incidence peaks in the red and blue (magenta) and its
+  // spectrum shifts to shorter wavelengths as θ_d grows: more red-to-blue weight at 0° than at 60°.
+  const auto m = make_material("pearl-stack");
+  ASSERT_TRUE(builtin_material_goniochromatic("pearl-stack"));
+  ASSERT_TRUE(builtin_material_goniochromatic("blue-green"));
+  ASSERT_FALSE(builtin_material_goniochromatic("gold"));
+  ASSERT_FALSE(builtin_material_goniochromatic("no-such-material"));
+  const auto& sm = dynamic_cast<const SpectralMaterial&>(*m);
+  const double c60 = std::cos(deg_to_rad(60.0));
+  EXPECT_GT(sm.fresnel(450.0, 1.0), sm.fresnel(550.0, 1.0));
+  EXPECT_GT(sm.fresnel(550.0, c60), sm.fresnel(450.0, c60));
+  EXPECT_GT(sm.fresnel(450.0, 1.0) / sm.fresnel(650.0, 1.0), sm.fresnel(450.0, c60) / sm.fresnel(650.0, c60));
+}
+
 TEST(BuiltinMaterials, MunsellWhiteIsNearLambertianAtNinetyPercent) {
   const auto m = make_material("munsell-white");
   ASSERT_TRUE(m->spectral());
@@ -89,7 +126,7 @@ TEST(BuiltinMaterials, BlueGreenSpecularHueShiftsWithAngle) {
 TEST(BuiltinMaterials, UnknownNamesAreInputErrors) {
   EXPECT_THROW(make_material("silver"), InputError);
   EXPECT_THROW(make_material("/no/such/model.json"), InputError);
-  EXPECT_EQ(builtin_material_names().size(), 6u);
+  EXPECT_EQ(builtin_material_names().size(), 7u);
   for (const auto& n : builtin_material_names()) {
     const auto m = make_material(n);
     EXPECT_EQ(make_material_from_json(m->to_json(), "test")->name(), n);

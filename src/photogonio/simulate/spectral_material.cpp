@@ -43,7 +43,38 @@ double thin_film_reflectance(double wavelength_nm, double cos_theta0, double n1,
   return 0.5 * (std::norm(rs) + std::norm(rp));
 }
 
+double two_film_reflectance(double wavelength_nm, double cos_theta0, double n1, double d1_nm, double n2,
+                            double d2_nm, double n3) {
+  using C = std::complex<double>;
+  const double cos0 = std::clamp(cos_theta0, 0.0, 1.0);
+  const double sin0 = std::sqrt(1.0 - cos0 * cos0);
+  // Snell in each medium (n ≥ 1: no total reflection).
+  auto cos_in = [&](double n) { return std::sqrt(1.0 - (sin0 / n) * (sin0 / n)); };
+  const double c1 = cos_in(n1), c2 = cos_in(n2), c3 = cos_in(n3);
+  // Amplitude coefficients of an interface a → b [Born1999, §1.5.2, Eq 21].
+  auto rs = [](double na, double ca, double nb, double cb) {
+    return (na * ca - nb * cb) / (na * ca + nb * cb);
+  };
+  auto rp = [](double na, double ca, double nb, double cb) {
+    return (nb * ca - na * cb) / (nb * ca + na * cb);
+  };
+  // Round-trip phases in the two films [Born1999, §7.6.1, Eq 58].
+  const C e1 = std::polar(1.0, 4.0 * kPi * n1 * d1_nm * c1 / wavelength_nm);
+  const C e2 = std::polar(1.0, 4.0 * kPi * n2 * d2_nm * c2 / wavelength_nm);
+  // The inner film on the substrate seen from the outer film, then the outer film on that.
+  auto stack = [&](double r01, double r12, double r23) {
+    const C r_inner = (r12 + r23 * e2) / (1.0 + r12 * r23 * e2);
+    return std::norm((r01 + r_inner * e1) / (1.0 + r01 * r_inner * e1));
+  };
+  const double s = stack(rs(1.0, cos0, n1, c1), rs(n1, c1, n2, c2), rs(n2, c2, n3, c3));
+  const double p = stack(rp(1.0, cos0, n1, c1), rp(n1, c1, n2, c2), rp(n2, c2, n3, c3));
+  return 0.5 * (s + p);
+}
+
 double SpectralMaterial::fresnel(double wavelength_nm, double cos_theta_d) const {
+  if (p_.fresnel == FresnelKind::kTwoFilms)
+    return two_film_reflectance(wavelength_nm, cos_theta_d, p_.film_index, p_.film_thickness_nm,
+                                p_.inner_film_index, p_.inner_film_thickness_nm, p_.substrate_index);
   if (p_.fresnel == FresnelKind::kThinFilm)
     return thin_film_reflectance(wavelength_nm, cos_theta_d, p_.film_index, p_.film_thickness_nm,
                                  p_.substrate_index);
@@ -83,9 +114,15 @@ void SpectralMaterial::radiance_factor_spectral(const brdf::DirectionBatch& dirs
 nlohmann::json SpectralMaterial::to_json() const { return {{"material", p_.name}}; }
 
 const std::vector<std::string>& builtin_material_names() {
-  static const std::vector<std::string> names{"munsell-white", "cyan", "magenta",
-                                              "red",           "gold", "blue-green"};
+  static const std::vector<std::string> names{"munsell-white", "cyan",       "magenta",    "red",
+                                              "gold",          "blue-green", "pearl-stack"};
   return names;
+}
+
+bool builtin_material_goniochromatic(const std::string& name) {
+  const auto& names = builtin_material_names();
+  return std::find(names.begin(), names.end(), name) != names.end() &&
+         builtin_material_params(name).fresnel != FresnelKind::kSchlick;
 }
 
 SpectralMaterialParams builtin_material_params(const std::string& name) {
@@ -138,6 +175,21 @@ SpectralMaterialParams builtin_material_params(const std::string& name) {
         "goniochromatic: teal diffuse base and a thin-film interference lobe (n 1.45, 350 nm on n 2.4; GGX "
         "alpha 0.2) whose "
         "peak moves from ~510 nm near normal incidence to violet at grazing";
+  } else if (name == "pearl-stack") {
+    // A multilayer interference flake: titania over silica on mica, which no single film
+    // reproduces (its spectrum has the fringes of two optical paths).
+    p.diffuse = [](double l) { return 0.04 + 0.08 * sigmoid((l - 560.0) / 30.0); };
+    p.fresnel = FresnelKind::kTwoFilms;
+    p.film_index = 2.45;
+    p.film_thickness_nm = 110.0;
+    p.inner_film_index = 1.45;
+    p.inner_film_thickness_nm = 260.0;
+    p.substrate_index = 1.58;
+    p.alpha = 0.25;
+    p.description =
+        "goniochromatic, two stacked films: a dark warm base and an interference lobe of titania (n 2.45, "
+        "110 nm) over silica (n 1.45, 260 nm) on mica (n 1.58; GGX alpha 0.25) whose hue turns from "
+        "magenta near normal incidence through red to gold at grazing";
   } else {
     std::string known;
     for (const auto& n : builtin_material_names()) known += (known.empty() ? "" : ", ") + n;
