@@ -20,13 +20,16 @@ namespace cli = photogonio::cli;
 
 struct MerlExportArgs {
   cli::CommonOptions common;
-  std::string model;
+  std::string model, camera, spd;
 };
 
 const photogonio::cli::CommandSpec merl_export_command{
     "merl export", "tabulate a 3-channel model into a MERL .binary table", [](photogonio::cli::Command& cmd) {
       auto a = std::make_shared<MerlExportArgs>();
       cmd.add_option("model", a->model, "MODEL.json with three channels (r, g, b)").required();
+      cmd.add_option("--camera", a->camera,
+                     "a model defined per wavelength (thin-film): its camera, SSF.csv or generic");
+      cmd.add_option("--spd", a->spd, "a model defined per wavelength: its light, A|D50|D65|E or SPD.csv");
       cli::add_out_option(cmd, a->common,
                           "X.binary (a provenance sidecar X.binary.json is written beside it)");
       cli::add_force_option(cmd, a->common);
@@ -35,7 +38,7 @@ const photogonio::cli::CommandSpec merl_export_command{
         const fs::path out(a->common.out), sidecar(a->common.out + ".json");
         check_output_path(out, {a->common.force, {a->model}});
         check_output_path(sidecar, {a->common.force, {a->model}});
-        const auto model = brdf::load_model(a->model);
+        const auto model = brdf::load_model(a->model, a->camera, a->spd);
         const auto table = brdf::MerlTable::tabulate(*model);
         Provenance p;
         p.command = cli::invocation();

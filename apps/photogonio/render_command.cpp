@@ -61,6 +61,10 @@ std::string label_of(const std::string& spec, const render::Reflectance& r) {
   return colon == std::string::npos ? d : d.substr(0, colon);
 }
 
+// The camera a model defined per wavelength is seen through: --camera unless "rgb" (which has no
+// sensitivities: the model's own camera and light then apply).
+std::string model_camera(const RenderArgs& a) { return a.camera == "rgb" ? std::string() : a.camera; }
+
 void run_render(const RenderArgs& a) {
   const fs::path out = a.common.out;
   std::vector<fs::path> inputs;
@@ -116,7 +120,8 @@ void run_render(const RenderArgs& a) {
                                                      simulate::camera_choice(a.camera),
                                                      colour::illuminant_from_spec(a.spd));
   const std::shared_ptr<const render::Reflectance> truth =
-      builtin ? builtin : render::load_reflectance(a.material);
+      builtin ? builtin
+              : render::load_reflectance(a.material, model_camera(a), model_camera(a).empty() ? "" : a.spd);
   const render::Scene probe = make(truth);
   display.exposure = std::pow(2.0, a.exposure_ev) / probe.white_radiance();
   const auto colour = render::make_colour_transform(mode, truth->channels(), matrix);
@@ -153,7 +158,7 @@ void run_render(const RenderArgs& a) {
   const render::ComparisonEntry truth_entry{label_of(a.material, *truth), truth};
   std::vector<render::ComparisonEntry> fits;
   for (const auto& f : a.compare) {
-    auto m = render::load_reflectance(f);
+    auto m = render::load_reflectance(f, model_camera(a), model_camera(a).empty() ? "" : a.spd);
     std::string label = label_of(f, *m);
     if (label == truth_entry.label) label = fs::path(f).stem().string();
     for (const auto& e : fits)
@@ -215,9 +220,13 @@ const photogonio::cli::CommandSpec render_command{
       cmd.add_option("--threads", a->threads, "threads (0 = all cores)").capture_default_str().at_least(0);
       cmd.add_option("--colour", a->colour_mode, "camera | srgb (needs --matrix)").capture_default_str();
       cmd.add_option("--matrix", a->matrix, "the camera's M.json (M̂: camera channels → XYZ)");
-      cmd.add_option("--camera", a->camera, "built-in materials: rgb | generic | SSF.csv")
+      cmd.add_option(
+             "--camera", a->camera,
+             "built-in materials and models defined per wavelength (thin-film): rgb | generic | SSF.csv "
+             "(rgb: a thin-film model keeps its own camera)")
           .capture_default_str();
-      cmd.add_option("--spd", a->spd, "built-in materials: the light's SPD (A, D65, ... or CSV)")
+      cmd.add_option("--spd", a->spd,
+                     "built-in materials (and thin-film with --camera): the light's SPD (A, D65, ... or CSV)")
           .capture_default_str();
       cmd.add_option("--exposure", a->exposure_ev, "exposure in stops relative to the scene's white")
           .capture_default_str();

@@ -95,9 +95,10 @@ const photogonio::cli::CommandSpec simulate_command{
     "simulate", "write a synthetic capture (images + manifest) of a known material",
     [](photogonio::cli::Command& cmd) {
       auto a = std::make_shared<SimulateArgs>();
-      cmd.add_option("--material", a->material,
-                     "a built-in material (munsell-white, cyan, magenta, red, gold, blue-green), a "
-                     "MODEL.json or a MERL .binary")
+      cmd.add_option(
+             "--material", a->material,
+             "a built-in material (munsell-white, cyan, magenta, red, gold, blue-green, pearl-stack), a "
+             "MODEL.json (a thin-film model is seen through --camera under --spd) or a MERL .binary")
           .required();
       cli::add_out_option(cmd, a->common, "the capture directory to write");
       cmd.add_option("--setup", a->setup, "setup TOML (default: the built-in setup, like [Sole2019]'s)");
@@ -179,7 +180,7 @@ const photogonio::cli::CommandSpec simulate_command{
             }
           }
         }
-        const auto material = simulate::make_material(a->material);
+        const auto material = simulate::make_material(a->material, a->camera, a->light_spd);
         simulate::CaptureSpec spec;
         spec.setup = setup;
         spec.material = material.get();

@@ -46,17 +46,38 @@ std::unique_ptr<Model> make_model(const nlohmann::json& description, const std::
 
 std::unique_ptr<Model> load_model(const std::string& path) { return load_model(path, "", ""); }
 
+namespace {
+
+// A MODEL.json's description (a FitResult JSON holds it in its "model" member).
+nlohmann::json read_model_description(const std::string& path) {
+  auto j = read_json_file(path);
+  if (j.is_object() && j.contains("model") && j["model"].is_object()) j = j["model"];
+  return j;
+}
+
+bool names_per_wavelength_model(const nlohmann::json& j) {
+  if (!j.is_object() || !j.contains("model") || !j["model"].is_string()) return false;
+  const auto* info = find_model_info(j["model"].get<std::string>());
+  return info && info->per_wavelength;
+}
+
+}  // namespace
+
+std::unique_ptr<Model> load_model_seen_by(const std::string& path, const std::string& camera,
+                                          const std::string& spd) {
+  auto j = read_model_description(path);
+  if (names_per_wavelength_model(j)) {
+    if (!camera.empty()) j["camera"] = camera;
+    if (!spd.empty()) j["spd"] = spd;
+  }
+  return make_model(j, path);
+}
+
 std::unique_ptr<Model> load_model(const std::string& path, const std::string& camera,
                                   const std::string& spd) {
-  auto j = read_json_file(path);
-  // A FitResult JSON holds the description in its "model" member.
-  if (j.is_object() && j.contains("model") && j["model"].is_object()) j = j["model"];
+  auto j = read_model_description(path);
   if (!camera.empty() || !spd.empty()) {
-    bool per_wavelength = false;
-    if (j.is_object() && j.contains("model") && j["model"].is_string())
-      for (const auto& info : registered_models())
-        per_wavelength =
-            per_wavelength || (info.name == j["model"].get<std::string>() && info.per_wavelength);
+    const bool per_wavelength = names_per_wavelength_model(j);
     if (!per_wavelength)
       throw InputError(
           path, 0, "model",

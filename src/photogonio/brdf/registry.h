@@ -42,5 +42,9 @@ std::unique_ptr<Model> load_model(const std::string& path);
 // The same with the camera ("generic" | SSF CSV) and light ("A" | … | SPD CSV) of a model defined
 // per wavelength replaced when given (non-empty); InputError for any other model.
 std::unique_ptr<Model> load_model(const std::string& path, const std::string& camera, const std::string& spd);
+// The same, but the camera and light apply only to a model defined per wavelength and are ignored
+// for any other (a renderer or simulator that sees every model through its own camera).
+std::unique_ptr<Model> load_model_seen_by(const std::string& path, const std::string& camera,
+                                          const std::string& spd);
 
 }  // namespace photogonio::brdf

@@ -223,6 +223,12 @@ ModelInfo thin_film_info() {
         const std::string spd = read_text_option(d, "spd", "A", src);
         const bool beckmann =
             read_string_option(d, "distribution", {"ggx", "beckmann"}, "ggx", src) == "beckmann";
+        if (camera == "rgb" || camera.empty())  // named by the description's source
+          throw InputError(
+              src, 0, "camera",
+              "'" + camera +
+                  "': the channels have no known spectral sensitivities, and a model defined per "
+                  "wavelength needs the camera's ('generic' or an SSF CSV)");
         auto spectral = std::make_shared<const SpectralChannels>(camera, spd);
         if (d.contains("channels") && d["channels"] != nlohmann::json(spectral->channels))
           throw InputError(src, 0, "channels",

@@ -75,6 +75,11 @@ std::string LambertReflectance::description() const {
 }
 
 std::shared_ptr<const Reflectance> load_reflectance(const std::string& path) {
+  return load_reflectance(path, "", "");
+}
+
+std::shared_ptr<const Reflectance> load_reflectance(const std::string& path, const std::string& camera,
+                                                    const std::string& spd) {
   namespace fs = std::filesystem;
   if (!fs::exists(path))
     throw InputError(path, 0, "", "no such file (expected MODEL.json, a FIT JSON or a MERL .binary)");
@@ -83,7 +88,7 @@ std::shared_ptr<const Reflectance> load_reflectance(const std::string& path) {
     model = brdf::make_model(nlohmann::json{{"model", "merl"}, {"file", path}, {"interpolate", true}}, path);
     return std::make_shared<ModelReflectance>(model, "merl: " + fs::path(path).filename().string());
   }
-  model = brdf::load_model(path);
+  model = brdf::load_model_seen_by(path, camera, spd);
   return std::make_shared<ModelReflectance>(model, model->name() + ": " + fs::path(path).filename().string());
 }
 

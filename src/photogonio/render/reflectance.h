@@ -70,5 +70,9 @@ class LambertReflectance final : public Reflectance {
 
 // A MODEL.json, FitResult JSON or MERL .binary (through brdf's "merl" model) as a Reflectance.
 std::shared_ptr<const Reflectance> load_reflectance(const std::string& path);
+// The same with a model defined per wavelength (thin-film) seen through `camera` ("generic" |
+// SSF CSV) under the light `spd` instead of its own (brdf::load_model_seen_by); empty: its own.
+std::shared_ptr<const Reflectance> load_reflectance(const std::string& path, const std::string& camera,
+                                                    const std::string& spd);
 
 }  // namespace photogonio::render

@@ -57,13 +57,17 @@ std::unique_ptr<Material> make_model_material(std::unique_ptr<brdf::Model> model
   return std::make_unique<ModelMaterial>(std::move(model), std::move(description));
 }
 
-std::unique_ptr<Material> make_material(const std::string& spec) {
+std::unique_ptr<Material> make_material(const std::string& spec) { return make_material(spec, "rgb", ""); }
+
+std::unique_ptr<Material> make_material(const std::string& spec, const std::string& camera_spec,
+                                        const std::string& light_spd_spec) {
   const auto& names = builtin_material_names();
   if (std::find(names.begin(), names.end(), spec) != names.end())
     return std::make_unique<SpectralMaterial>(builtin_material_params(spec));
   if (ends_with(spec, ".json")) {
     if (!std::filesystem::exists(spec)) throw InputError(spec, 0, "--material", "no such model file");
-    return make_model_material(brdf::load_model(spec), spec);
+    if (camera_spec == "rgb") return make_model_material(brdf::load_model(spec), spec);
+    return make_model_material(brdf::load_model_seen_by(spec, camera_spec, light_spd_spec), spec);
   }
   if (ends_with(spec, ".binary")) {
     if (!std::filesystem::exists(spec)) throw InputError(spec, 0, "--material", "no such MERL file");

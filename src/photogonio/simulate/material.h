@@ -10,7 +10,7 @@
 //    no spectra; a camera sees them directly when its channels carry the same names.
 //
 // Built-in names (docs/simulate.md gives their spectral definitions): munsell-white, cyan,
-// magenta, red, gold, blue-green.
+// magenta, red, gold, blue-green, pearl-stack.
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,10 +49,19 @@ class Material {
 
 // The built-in material names, in documentation order.
 const std::vector<std::string>& builtin_material_names();
+// Whether a built-in material is goniochromatic (its lobe's Fresnel term is an interference
+// film's, so its colour changes with angle); false for any other name.
+bool builtin_material_goniochromatic(const std::string& name);
 
 // A material from the CLI's --material value: a built-in name, a MODEL.json (docs/brdf.md) or a
 // MERL .binary file. InputError (naming the value) when it is none of these.
 std::unique_ptr<Material> make_material(const std::string& spec);
+// The same for a capture through `camera_spec` ("generic" | SSF CSV | "rgb") under the light
+// `light_spd_spec`: a model defined per wavelength (thin-film) in a MODEL.json is seen through
+// that camera under that light (its own camera and light are replaced), so that its channels
+// are the capture's; with "rgb" (no sensitivities) it keeps its own.
+std::unique_ptr<Material> make_material(const std::string& spec, const std::string& camera_spec,
+                                        const std::string& light_spd_spec);
 // A material from a channel model (takes ownership).
 std::unique_ptr<Material> make_model_material(std::unique_ptr<brdf::Model> model,
                                               std::string description = "");
