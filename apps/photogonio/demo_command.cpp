@@ -17,6 +17,7 @@ struct DemoArgs {
   cli::CommonOptions common;
   std::string materials = "gold,blue-green,red";
   cli::MainJobArgs job{"abc,ggx,cook-torrance,ward,lafortune", "m2"};
+  std::string goniochromatic_models = "thin-film";
   std::string study_models = "abc,ggx", study_costs = "m2,chi2";
   int study_max_evaluations = 1500;
   bool no_study = false, no_compare = false;
@@ -31,6 +32,10 @@ const photogonio::cli::CommandSpec demo_command{
       auto a = std::make_shared<DemoArgs>();
       cmd.add_option("--materials", a->materials, "comma-separated built-in materials").capture_default_str();
       a->job.add(cmd);
+      cmd.add_option("--goniochromatic-models", a->goniochromatic_models,
+                     "models fitted in addition on the goniochromatic materials (blue-green, pearl-stack); "
+                     "'' for none")
+          .capture_default_str();
       cmd.add_option("--rows", a->rows, "sensor rows simulated about the optical centre")
           .capture_default_str()
           .at_least(1);
@@ -67,6 +72,7 @@ const photogonio::cli::CommandSpec demo_command{
         o.materials = cli::split_list(a->materials);
         o.job.models = a->job.model_list();
         o.job.cost = fit::parse_cost(a->job.cost);
+        o.goniochromatic_models = cli::split_list(a->goniochromatic_models);
         o.job.optimizer = a->opt.options(a->common.seed);
         o.study = !a->no_study;
         o.study_models = cli::split_list(a->study_models);

@@ -1,5 +1,6 @@
 #include "photogonio/jobs/demo.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -110,6 +111,9 @@ DemoResult run_demo(const DemoOptions& a) {
     const auto capture = simulate::simulate_capture(spec, dir / "capture");
     fit::PipelineOptions o = a.job;
     o.quiet = a.quiet;
+    if (simulate::builtin_material_goniochromatic(name))
+      for (const auto& m : a.goniochromatic_models)
+        if (std::find(o.models.begin(), o.models.end(), m) == o.models.end()) o.models.push_back(m);
     p.options["models"] = o.models;
     o.provenance = provenance_json(p);
     if (!a.quiet) std::cerr << "demo: fitting " << name << "\n";

@@ -36,6 +36,9 @@ struct DemoOptions {
   std::vector<std::string> materials{"gold", "blue-green", "red"};  // built-in simulator materials
   // Models, cost and optimizer of the main job; its quiet and provenance are set per material.
   fit::PipelineOptions job = demo_job();
+  // Models fitted in addition on the goniochromatic materials (those whose truth has an
+  // interference lobe: blue-green, pearl-stack), after the main job's.
+  std::vector<std::string> goniochromatic_models{"thin-film"};
   // The lighting-subset study: every non-empty subset of the lights × these models × costs, each
   // fit by a local optimiser from the model's start (a global search per subset would cost
   // minutes); no study when `study` is false.

@@ -37,6 +37,9 @@ std::string coverage_section(const RunData& run, PageCounters& page);
 std::string curves_section(const RunData& run, const std::vector<FitEvaluation>& fits, PageCounters& page);
 std::string chromaticity_section(const RunData& run, const std::vector<FitEvaluation>& fits,
                                  PageCounters& page);
+// The hue angle h_ab of measured and fitted samples against θ_r, per light (part of the
+// chromaticity section); empty without samples or a colour matrix for their channels.
+std::string hue_shift_figure(const RunData& run, const std::vector<FitEvaluation>& fits, PageCounters& page);
 std::string study_section(const RunData& run, PageCounters& page);
 std::string comparison_section(const RunData& run, PageCounters& page);
 std::string residuals_section(const RunData& run, const std::vector<FitEvaluation>& fits, PageCounters& page);
