@@ -78,7 +78,8 @@ ReportSummary write_report(const fs::path& dir, const fs::path& out_html, const 
   body += section(ids[1], titles[1], colour_section(run, page));
   body += section(ids[2], titles[2], coverage_section(run, page));
   body += section(ids[3], titles[3], curves_section(run, fits, page) + brdf_views(run, page));
-  body += section(ids[4], titles[4], chromaticity_section(run, fits, page));
+  body +=
+      section(ids[4], titles[4], chromaticity_section(run, fits, page) + hue_shift_figure(run, fits, page));
   body += section(ids[5], titles[5], study_section(run, page));
   body += section(ids[6], titles[6], comparison_section(run, page));
   body += section(ids[7], titles[7], residuals_section(run, fits, page));
