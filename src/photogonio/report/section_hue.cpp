@@ -39,7 +39,7 @@ std::string hue_shift_figure(const RunData& run, const std::vector<FitEvaluation
     sx += std::cos(deg_to_rad(measured[i]));
     sy += std::sin(deg_to_rad(measured[i]));
   }
-  const double centre = rad_to_deg(std::atan2(sy, sx));
+  const double centre = std::fmod(rad_to_deg(std::atan2(sy, sx)) + 360.0, 360.0);
   auto unwrap = [&](double h) { return centre + std::remainder(h - centre, 360.0); };
   std::vector<const FitEvaluation*> fitted;
   for (const auto& e : fits)
@@ -96,7 +96,7 @@ std::string hue_shift_figure(const RunData& run, const std::vector<FitEvaluation
              "θ_r, one panel per light. A goniochromatic sample's hue changes with angle; a model whose "
              "colour is fixed by its parameters follows it only through the mix of its diffuse and "
              "specular colours. Hues are drawn within ±180° of the measured hues' circular mean (" +
-             fmt(std::fmod(centre + 360.0, 360.0), 3) + "°).") +
+             fmt(centre, 3) + "°).") +
          plot_figure(p, "Hue angle h_ab against θ_r per light: measured and fitted", page);
 }
 
