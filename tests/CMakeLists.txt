@@ -63,8 +63,8 @@ photogonio_test(gonio MODULES gonio simulate)
 photogonio_test(render MODULES render)
 photogonio_test(report MODULES report simulate SLOW ReportBrowser.* ReportFigures.*)
 photogonio_test(jobs MODULES jobs)
-photogonio_test(e2e MODULES core colour LIBS photogonio_opencv  # render_cli_test reads EXR/PNG with OpenCV
-  SLOW BlenderCli.* FitCli.* FitMerlCli.* DemoCli.* ReportCli.* ExportCli.* GonioCli.ReferenceToSamplesThenCompareTwoInstruments
+photogonio_test(e2e MODULES core colour LIBS photogonio_opencv_codecs  # render_cli_test reads EXR/PNG with OpenCV
+  SLOW BlenderCli.* FitCli.* FitMerlCli.* DemoCli.* ReportCli.* ExportCli.* SpectralModelCli.* GonioCli.ReferenceToSamplesThenCompareTwoInstruments
        GonioCli.BadInputFailsCleanly RenderCli.SameSeedGivesTheSameImageWhateverTheThreads
        SimulateRuler.CalibratingAPerturbedSetupOnTheSimulatedRulerRecoversTheTrueAngles
        SimulateRuler.WithoutTheOptionThereIsNoRulerAndBadRowsAreRefused
