@@ -203,6 +203,44 @@ TEST(Output, SecondWriterFailsWhileTheFirstHoldsTheLock) {
   EXPECT_EQ(test::read_text(target), "third\n");
 }
 
+TEST(Output, OutputWrittenByAnotherRunAfterTheCheckIsKept) {
+  const auto dir = test::temp_dir("absent");
+  for (const auto kind : {StagedOutput::Kind::file, StagedOutput::Kind::directory}) {
+    const fs::path target = dir / (kind == StagedOutput::Kind::file ? "a.csv" : "run");
+    check_output_path(target, {});  // absent: this run may create it, not replace it
+    // Another run creates the output between this run's check and its commit.
+    if (kind == StagedOutput::Kind::file) {
+      std::ofstream(target) << "other\n";
+    } else {
+      fs::create_directory(target);
+      std::ofstream(target / "x.txt") << "other\n";
+    }
+    std::string message;
+    {
+      StagedOutput staged(target, kind);
+      const fs::path written = kind == StagedOutput::Kind::file ? staged.path() : staged.path() / "x.txt";
+      write_bytes_checked(written, "mine\n", target);
+      message = input_error([&] { staged.commit(); });
+    }
+    EXPECT_NE(message.find(target.string()), std::string::npos) << message;
+    EXPECT_NE(message.find("another run wrote this output"), std::string::npos) << message;
+    const fs::path kept = kind == StagedOutput::Kind::file ? target : target / "x.txt";
+    EXPECT_EQ(test::read_text(kept), "other\n");
+  }
+  EXPECT_EQ(entries(dir), (std::set<std::string>{"a.csv", "run"}));  // no staging, no lock left
+  // With --force the same sequence replaces the other run's output.
+  const fs::path forced = dir / "a.csv";
+  check_output_path(forced, {true, {}});
+  write_text_atomic(forced, "mine\n");
+  EXPECT_EQ(test::read_text(forced), "mine\n");
+  // What this run created itself it may write again.
+  const fs::path own = dir / "b.csv";
+  check_output_path(own, {});
+  write_text_atomic(own, "1\n");
+  write_text_atomic(own, "2\n");
+  EXPECT_EQ(test::read_text(own), "2\n");
+}
+
 TEST(Output, StaleStagingEntriesOfTheSameOutputAreRemoved) {
   const auto dir = test::temp_dir("stale");
   const auto an_hour_ago = fs::file_time_type::clock::now() - std::chrono::hours(1);

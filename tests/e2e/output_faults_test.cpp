@@ -1,10 +1,12 @@
 // The output commit under faults, through the CLI: a write that fails part-way (the file size
 // limit, RLIMIT_FSIZE, in the child process) leaves no table and keeps an old one; two writers
 // of one --out never leave two half outputs (docs/90-design.md, "Outputs").
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -81,19 +83,24 @@ TEST_F(OutputFaults, TwoWritersOfOneOutputNeverLeaveTwoHalves) {
     fs::remove(out);
     fs::remove(out.string() + ".json");
     const std::string cli = q(test::cli_path()) + " " + extract_args(out, force);
-    const std::string both = "(" + cli + " 2>" + q(dir_ / "e1") + "; echo $? >" + q(dir_ / "c1") + ") & (" +
-                             cli + " 2>" + q(dir_ / "e2") + "; echo $? >" + q(dir_ / "c2") + ") & wait";
+    // Inside the double quotes `\$?` reaches the inner shell, which expands it per writer.
+    const std::string both = "(" + cli + " 2>" + q(dir_ / "e1") + "; echo \\$? >" + q(dir_ / "c1") + ") & (" +
+                             cli + " 2>" + q(dir_ / "e2") + "; echo \\$? >" + q(dir_ / "c2") + ") & wait";
     ASSERT_EQ(std::system(("sh -c \"" + both + "\"").c_str()), 0);
     const int c1 = std::stoi(test::read_text(dir_ / "c1")), c2 = std::stoi(test::read_text(dir_ / "c2"));
     const std::string e1 = test::read_text(dir_ / "e1"), e2 = test::read_text(dir_ / "e2");
-    // At least one writes; a writer that fails names the other one's lock or its finished
-    // output; neither interleaves with the other.
-    EXPECT_GE((c1 == 0) + (c2 == 0), 1) << e1 << e2;
+    // Without --force exactly one writes; with it at least one. A writer that fails names the
+    // other one's lock or its finished output; neither interleaves with the other.
+    if (force)
+      EXPECT_GE((c1 == 0) + (c2 == 0), 1) << e1 << e2;
+    else
+      EXPECT_EQ((c1 == 0) + (c2 == 0), 1) << e1 << e2;
     for (const auto& [c, e] : {std::pair{c1, e1}, std::pair{c2, e2}})
       if (c != 0) {
         EXPECT_EQ(c, 2) << e;
         EXPECT_TRUE(e.find("another process is writing this output") != std::string::npos ||
-                    e.find("exists") != std::string::npos)
+                    e.find("another run wrote this output") != std::string::npos ||
+                    e.find("already exists") != std::string::npos)
             << e;
       }
     // What stands is one whole table with its own sidecar (the sidecar's row count matches).
@@ -108,6 +115,40 @@ TEST_F(OutputFaults, TwoWritersOfOneOutputNeverLeaveTwoHalves) {
     for (const char* f : {"e1", "e2", "c1", "c2"}) fs::remove(dir_ / f);
     EXPECT_EQ(entries(), 2u);
   }
+}
+
+// The second writer checks the output (absent) and is then held, through the test hook
+// PHOTOGONIO_TEST_HOLD_BEFORE_LOCK, until the first has written the same output: its commit
+// must find the output present, keep it and fail, instead of replacing it.
+TEST_F(OutputFaults, ASecondWriterWithoutForceKeepsWhatTheFirstWroteMeanwhile) {
+  const fs::path out = dir_ / "samples.csv", release = dir_ / "release";
+  const fs::path held = release.string() + ".held", code = dir_ / "code", err = dir_ / "err";
+  // The second run takes every other column, so that its table differs from the first's.
+  const std::string second = "PHOTOGONIO_TEST_HOLD_BEFORE_LOCK=" + q(release) + " " + q(test::cli_path()) +
+                             " " + extract_args(out) + " --stride 2 2>" + q(err) + "; echo \\$? >" +
+                             q(dir_ / "code.tmp") + "; mv " + q(dir_ / "code.tmp") + " " + q(code);
+  ASSERT_EQ(std::system(("sh -c \"" + second + "\" &").c_str()), 0);
+  const auto wait_for = [](const fs::path& p) {
+    for (int ms = 0; ms < 120000 && !fs::exists(p); ms += 10)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return fs::exists(p);
+  };
+  ASSERT_TRUE(wait_for(held)) << "the second run never reached its commit";
+  ASSERT_FALSE(fs::exists(out));  // it checked the output absent
+  const auto first = test::run_cli(extract_args(out));
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const std::string csv = test::read_text(out), sidecar = test::read_text(out.string() + ".json");
+  std::ofstream(release) << "\n";
+  ASSERT_TRUE(wait_for(code)) << "the second run did not finish";
+  const std::string message = test::read_text(err);
+  EXPECT_EQ(std::stoi(test::read_text(code)), 2) << message;
+  EXPECT_NE(message.find(out.string()), std::string::npos) << message;
+  EXPECT_NE(message.find("another run wrote this output"), std::string::npos) << message;
+  // The first run's table and sidecar stand, whole; nothing of the second is left beside them.
+  EXPECT_EQ(test::read_text(out), csv);
+  EXPECT_EQ(test::read_text(out.string() + ".json"), sidecar);
+  for (const fs::path& f : {release, held, code, err}) fs::remove(f);
+  EXPECT_EQ(entries(), 2u);
 }
 
 }  // namespace

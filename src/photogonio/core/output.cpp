@@ -7,13 +7,18 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <mutex>
 #include <random>
+#include <set>
 #include <string_view>
 #include <system_error>
+#include <thread>
 
 #include "photogonio/core/error.h"
 
@@ -166,6 +171,45 @@ bool lies_within(const fs::path& inner, const fs::path& outer) {
   return o == outer.end() && i != inner.end();
 }
 
+// The outputs this process found absent when it checked them without force
+// (check_output_path): their commit must find them still absent (StagedOutput::commit).
+class AbsentOutputs {
+ public:
+  void expect_absent(const fs::path& out) {
+    const std::lock_guard<std::mutex> hold(mutex_);
+    paths_.insert(comparable(out));
+  }
+  void forget(const fs::path& out) {
+    const std::lock_guard<std::mutex> hold(mutex_);
+    paths_.erase(comparable(out));
+  }
+  bool expected_absent(const fs::path& out) {
+    const std::lock_guard<std::mutex> hold(mutex_);
+    return paths_.count(comparable(out)) != 0;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::set<fs::path> paths_;
+};
+
+AbsentOutputs& absent_outputs() {
+  static AbsentOutputs outputs;
+  return outputs;
+}
+
+// The test hook PHOTOGONIO_TEST_HOLD_BEFORE_LOCK=<file>: a process about to lock an output
+// creates `<file>.held` and waits (at most 60 s) until `<file>` exists, so that a test can let a
+// second process write the same output between this one's check and its commit.
+void hold_for_test() {
+  const char* release = std::getenv("PHOTOGONIO_TEST_HOLD_BEFORE_LOCK");
+  if (release == nullptr || *release == '\0') return;
+  std::error_code ec;
+  { std::ofstream(std::string(release) + ".held").put('\n'); }
+  for (int waited_ms = 0; waited_ms < 60000 && !fs::exists(release, ec); waited_ms += 10)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+}
+
 }  // namespace
 
 void check_output_against_inputs(const fs::path& out, const std::vector<fs::path>& inputs) {
@@ -201,6 +245,10 @@ void check_output_path(const fs::path& out, const OutputPolicy& policy) {
   const fs::path parent = parent_of(out);
   if (!fs::is_directory(parent, ec))
     throw InputError(out.string(), 0, "--out", "its directory '" + parent.string() + "' does not exist");
+  if (policy.force)
+    absent_outputs().forget(out);
+  else
+    absent_outputs().expect_absent(out);
 }
 
 void write_bytes_checked(const fs::path& path, const std::string& bytes, const fs::path& target) {
@@ -231,6 +279,7 @@ namespace {
 // The parent of `target` (created for a directory), before the lock is taken beside it.
 const fs::path& prepared(const fs::path& target, StagedOutput::Kind kind) {
   if (kind == StagedOutput::Kind::directory) fs::create_directories(parent_of(target));
+  hold_for_test();
   return target;
 }
 
@@ -268,15 +317,23 @@ void StagedOutput::commit() {
   const bool is_dir = kind_ == Kind::directory;
   const std::string field = is_dir ? "--out" : "";
   const std::string cannot_write = is_dir ? "cannot create the directory: " : "cannot write the file: ";
-  if (is_dir) relocate_text_files(temp_, temp_.string(), target_.string());
   std::error_code ec;
   const auto st = fs::status(target_, ec);
+  // Checked absent without --force, present now: another run wrote it in between. Under the
+  // lock, so no other cooperating writer can commit between this test and the rename below.
+  const bool expected_absent = absent_outputs().expected_absent(target_);
+  if (fs::exists(fs::symlink_status(target_, ec)) && expected_absent)
+    throw InputError(target_.string(), 0, "--out",
+                     "another run wrote this output after this one started; it is kept, and this "
+                     "run's output is discarded (pass --force to replace it)");
+  if (is_dir) relocate_text_files(temp_, temp_.string(), target_.string());
   if (!fs::exists(st)) {
     if (detail::output_rename(temp_.c_str(), target_.c_str()) != 0) {
       const int err = errno;
       throw InputError(target_.string(), 0, field, cannot_write + errno_text(err));
     }
     committed_ = true;
+    if (expected_absent) absent_outputs().forget(target_);
     return;
   }
   if (is_dir && !fs::is_directory(st))

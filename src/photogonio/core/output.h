@@ -25,6 +25,8 @@ void check_output_against_inputs(const std::filesystem::path& out,
 // contains or lies inside one of the inputs (weakly canonical paths compared); `out` exists and
 // is neither a regular file nor a directory (a FIFO, a device); `out` exists without `force`;
 // its directory does not exist.
+// Without `force` the process remembers that `out` was absent: a StagedOutput of `out` that
+// finds it present at commit (another run wrote it meanwhile) throws instead of replacing it.
 void check_output_path(const std::filesystem::path& out, const OutputPolicy& policy);
 
 // Writes text (or bytes) to `out` through a staged file (StagedFile) and a rename.
@@ -59,6 +61,9 @@ class OutputLock {
 //   left behind (the temporary-name pattern, older than this process); an old output left aside
 //   by an interrupted replacement is removed, or, when the target is missing, put back (and
 //   InputError thrown: the caller's policy was checked without it).
+// - On commit, holding the lock: a target that check_output_path found absent without force
+//   and that exists now (another run wrote it after this one started) is kept, and commit
+//   throws InputError; the staged output is then removed with the object.
 // - On commit an existing target is renamed aside (`.<name>.o…`), the new output renamed into
 //   place, and only then the old one removed; when the second rename fails the old output is
 //   restored. A file never replaces a directory, nor a directory a file.
