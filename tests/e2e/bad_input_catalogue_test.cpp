@@ -66,6 +66,8 @@ const fs::path& fixture() {
         std::ofstream(f / "spectra.csv")
             << "wavelength_nm,white,grey\n380,0.9,0.2\n550,0.9,0.2\n780,0.9,0.2\n";
         run("reference simulate --material red --out " + test::q(f / "ref.csv") + " --quiet");
+        run("fit " + test::q(f / "samples.csv") + " --model lambert --out " +
+            test::q(f / "fit_lambert.json") + " --quiet");
         return f;
       }();
   return dir;
@@ -703,6 +705,49 @@ std::vector<Case> catalogue() {
        2,
        "singular",
        {literal("ssf.csv", "wavelength_nm,r,g,b\n380,0.1,0.2,0.2\n550,0.5,1.0,1.0\n780,0.2,0.4,0.4\n")}});
+
+  // 9. The report's run directory: a malformed FitResult or study file is refused, naming it.
+  const Maker run_dir = [](const fs::path& d) {
+    fs::create_directories(d / "run" / "study");
+    fs::copy_file(fixture() / "samples.csv", d / "run" / "samples.csv");
+    fs::copy_file(fixture() / "samples.csv.json", d / "run" / "samples.csv.json");
+  };
+  const auto fit_edit = [](const std::string& from, const std::string& to) {
+    return text("run/FIT_lambert.json",
+                [from, to] { return replaced(fixture_text("fit_lambert.json"), from, to); });
+  };
+  const std::string study =
+      "key,subset,subset_size,model,cost,delta_err_p_mean,duv_mean\n"
+      "a,L0,1,lambert,m2,4.5,0.002\nb,L0+L1,2,lambert,m2,3.5,0.001\n";
+  const auto study_edit = [study](const std::string& column, const std::string& value) {
+    return literal("run/study/results.csv", with_field(study, 1, column, value));
+  };
+  const std::string report = "report {D}/run --no-render --out {D}/r.html";
+  const std::vector<std::tuple<std::string, std::string, Maker>> report_cases = {
+      {"fit_garbage", "FIT_ward.json", literal("run/FIT_ward.json", "\x01\x02 not { a [ valid = file\n")},
+      {"fit_empty", "FIT_ward.json", literal("run/FIT_ward.json", "")},
+      {"fit_cut", "FIT_lambert.json", cut("run/FIT_lambert.json", "fit_lambert.json", 0.5)},
+      {"fit_named_but_no_model", "not a FitResult", literal("run/FIT_ward.json", "{\"cost\": \"m2\"}\n")},
+      {"fit_model_a_number", "FIT_ward.json", literal("run/FIT_ward.json", "{\"model\": 5}\n")},
+      {"fit_model_unnamed", "model.model", fit_edit("\"model\": \"lambert\"", "\"model\": 7")},
+      {"fit_model_unknown", "velvet", fit_edit("\"model\": \"lambert\"", "\"model\": \"velvet\"")},
+      {"fit_parameter_missing", "FIT_lambert.json", fit_edit("\"kd\"", "\"kx\"")},
+      {"json_garbage", "notes.json", literal("run/notes.json", "{\"model\": {\n")},
+      {"study_garbage", "results.csv", literal("run/study/results.csv", "\x01\x02 not { a [ valid = file\n")},
+      {"study_ragged_row", "results.csv",
+       literal("run/study/results.csv", "subset_size,delta_err_p_mean\n1,2\n3\n")},
+      {"study_size_text", "subset_size", study_edit("subset_size", "two")},
+      {"study_size_zero", "subset_size", study_edit("subset_size", "0")},
+      {"study_size_fraction", "subset_size", study_edit("subset_size", "1.5")},
+      {"study_size_huge", "subset_size", study_edit("subset_size", "1e300")},
+      {"study_size_nan", "subset_size", study_edit("subset_size", "nan")},
+      {"study_metric_text", "delta_err_p_mean", study_edit("delta_err_p_mean", "low")},
+      {"study_metric_inf", "duv_mean", study_edit("duv_mean", "inf")},
+      {"study_at_the_top_size_text", "study.csv",
+       literal("run/study.csv", with_field(study, 0, "subset_size", "one"))},
+  };
+  for (const auto& [name, fragment, make] : report_cases)
+    add({"report_" + name, report, 2, fragment, {run_dir, make}});
   return cases;
 }
 

@@ -1,6 +1,7 @@
 #include "photogonio/report/run_data.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -56,22 +57,34 @@ nlohmann::json optional_json(RunData& run, const fs::path& p) {
   }
 }
 
+// A FitResult in DIR: every JSON file at the top (sidecars and camera_to_xyz.json aside) is
+// read; one named FIT_*.json, or one whose "model" is an object, is a FitResult and must load
+// whole. A malformed one is refused (InputError naming the file and field), not left out.
 void load_fit(RunData& run, const fs::path& f) {
   const std::string name = f.filename().string();
-  nlohmann::json j;
-  try {
-    j = read_json_file(f);
-  } catch (const InputError& e) {
-    run.notes.push_back(std::string("skipped ") + name + ": " + e.what());
-    return;
+  const nlohmann::json j = read_json_file(f);
+  const bool named_fit = name.rfind("FIT_", 0) == 0;
+  const bool has_model_object = j.is_object() && j.contains("model") && j["model"].is_object();
+  if (!has_model_object) {
+    if (named_fit)
+      throw InputError(f.string(), 0, "model", "must be the fitted model (an object): not a FitResult");
+    return;  // another JSON (a model description, a provenance record): not a fit
   }
-  if (!j.is_object() || !j.contains("model") || !j["model"].is_object()) return;
+  const nlohmann::json& model = j["model"];
+  if (!model.contains("model") || !model["model"].is_string())
+    throw InputError(f.string(), 0, "model.model", "must name the model (a string such as \"ward\")");
+  const std::string model_name = model["model"].get<std::string>();
+  const auto* info = brdf::find_model_info(model_name);
+  if (info == nullptr) throw InputError(f.string(), 0, "model.model", "unknown model '" + model_name + "'");
   FitFile fit;
   fit.path = f;
   fit.json = j;
   try {
-    fit.model = std::shared_ptr<brdf::Model>(brdf::make_model(j["model"], f.string()));
+    fit.model = std::shared_ptr<brdf::Model>(brdf::make_model(model, f.string()));
   } catch (const InputError& e) {
+    // A per-wavelength model needs the capture's camera to be evaluated per channel; any other
+    // model that does not build is a malformed file.
+    if (!info->per_wavelength) throw;
     run.notes.push_back(std::string("fit ") + name + " has a model this build cannot evaluate: " + e.what());
     return;
   }
@@ -80,6 +93,28 @@ void load_fit(RunData& run, const fs::path& f) {
     if (other.label == fit.label) fit.label = f.stem().string();
   run.fits.push_back(std::move(fit));
   run.inputs.push_back(f);
+}
+
+// The metric columns the study section plots must hold numbers (or nothing), and the subset
+// size a whole number of lights on every row: a malformed study file is refused, naming its
+// line and column.
+void check_study(const CsvTable& t, const std::string& size_col) {
+  constexpr double kMaxLights = 1e6;
+  const auto sc = t.column_index(size_col);
+  for (std::size_t r = 0; r < t.row_count(); ++r) {
+    const double size = t.number(r, sc);
+    if (size < 1.0 || size > kMaxLights || size != std::floor(size))
+      throw InputError(t.source, t.row_line.at(r), size_col,
+                       "must be a whole number of lights from 1 to 1000000, not " + t.text(r, sc));
+  }
+  for (std::size_t c = 0; c < t.header.size(); ++c) {
+    std::string lower = t.header[c];
+    std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+    if (c == sc || (lower.find("err") == std::string::npos && lower.find("uv") == std::string::npos))
+      continue;
+    for (std::size_t r = 0; r < t.row_count(); ++r)
+      if (!t.text(r, c).empty()) (void)t.number(r, c);
+  }
 }
 
 void load_matrix(RunData& run) {
@@ -143,14 +178,13 @@ RunData load_run(const fs::path& dir) {
     if (run.study || f.extension() != ".csv") continue;
     const std::string name = f.filename().string();
     if (name.find("box") != std::string::npos || name.rfind("summary", 0) == 0) continue;
-    CsvTable t;
-    try {
-      t = read_csv(f);
-    } catch (const InputError& e) {
-      run.notes.push_back(std::string("skipped ") + name + ": " + e.what());
-      continue;
-    }
+    // A CSV here that does not read is refused: it may be the study.
+    CsvTable t = read_csv(f);
+    // DIR/study/results.csv is the study `photogonio study` writes: it must be one.
+    if (f == dir / "study" / "results.csv" && !t.has_column("subset_size") && !t.has_column("n_lights"))
+      throw InputError(f.string(), 0, "subset_size", "no such column: not the results of a study");
     if (t.has_column("subset_size") || t.has_column("n_lights")) {
+      check_study(t, t.has_column("subset_size") ? "subset_size" : "n_lights");
       run.study = t;
       run.inputs.push_back(f);
     }
