@@ -47,7 +47,7 @@ fuzz: deps
 	mkdir -p $(FUZZ_BUILD)/crashes
 	set -e; for t in $(FUZZ_TARGETS); do \
 	  mkdir -p $(FUZZ_BUILD)/corpus/$$t; \
-	  ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=0 \
+	  ASAN_OPTIONS=allocator_may_return_null=1:detect_leaks=1 \
 	  $(FUZZ_BUILD)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 -timeout=10 \
 	    -artifact_prefix=$(FUZZ_BUILD)/crashes/$$t- $(FUZZ_BUILD)/corpus/$$t fuzz/corpus/$$t; \
 	done
