@@ -85,19 +85,26 @@ function(photogonio_module_closure out)
 endfunction()
 
 # Links the objects of the given modules (and their dependencies) into target.
+# The plugins are built with it: a target that links module objects does not wait for the
+# modules' own target dependencies, so it names them itself.
 function(photogonio_link_modules target)
   photogonio_module_closure(mods ${ARGN})
   foreach(m IN LISTS mods)
     target_link_libraries(${target} PRIVATE photogonio_${m})
   endforeach()
+  get_property(plugins GLOBAL PROPERTY PHOTOGONIO_PLUGINS)
+  if(plugins)
+    add_dependencies(${target} ${plugins})
+  endif()
 endfunction()
 
 # photogonio_plugin(<name> <source> [LIBS target...]): the plugin libphotogonio_<name>.so
 # (core/plugin.h), loaded on first use by the module that needs it. Plugins are built into
-# <build>/lib/photogonio, `../lib/photogonio` from the executables in <build>/bin and the
-# tests' folder, as in the installed layout.
+# <build>/lib/photogonio (`../lib/photogonio` from the executables in <build>/bin and from the
+# tests' folder) and installed into <libdir>/photogonio.
 set(PHOTOGONIO_BUILD_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/photogonio)
 set(PHOTOGONIO_INSTALLED_PLUGIN_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/photogonio)
+file(RELATIVE_PATH PHOTOGONIO_PLUGIN_DIR_FROM_BINDIR ${CMAKE_INSTALL_FULL_BINDIR} ${PHOTOGONIO_INSTALLED_PLUGIN_DIR})
 function(photogonio_plugin name source)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   add_library(photogonio_${name} MODULE ${source})

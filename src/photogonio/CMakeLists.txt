@@ -14,11 +14,10 @@ photogonio_module(report DEPS core brdf colour measure fit gonio render)
 photogonio_module(jobs DEPS core colour geometry measure fit gonio simulate render report)
 
 # The plugins (core/plugin.h), loaded on first use: OpenCV's image codecs for imaging, pagmo2's
-# global optimisers for fit. Whatever links a module builds its plugin.
+# global optimisers for fit. The installed library, and whatever links modules through
+# photogonio_link_modules (tests, benchmarks, fuzz targets), builds them.
 photogonio_plugin(codecs imaging/plugin/codecs_plugin.cpp LIBS photogonio_opencv_codecs)
 photogonio_plugin(evolve fit/plugin/evolve_plugin.cpp LIBS Pagmo::pagmo)
-add_dependencies(photogonio_imaging photogonio_codecs)
-add_dependencies(photogonio_fit photogonio_evolve)
 
 # The one installed library: every module's objects.
 add_library(photogonio STATIC)

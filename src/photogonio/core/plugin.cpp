@@ -51,7 +51,10 @@ std::vector<fs::path> plugin_directories() {
   };
   if (const char* env = std::getenv("PHOTOGONIO_PLUGIN_DIR"); env != nullptr && env[0] != '\0') add(env);
   const fs::path holder = holder_directory();
-  if (!holder.empty()) add((holder.parent_path() / "lib" / "photogonio").lexically_normal());
+  if (!holder.empty()) {
+    add((holder / detail::kPluginDirFromBinDir).lexically_normal());
+    add((holder.parent_path() / "lib" / "photogonio").lexically_normal());
+  }
   add(detail::kInstalledPluginDir);
   add(detail::kBuildPluginDir);
   return dirs;

@@ -11,8 +11,9 @@
 
 namespace photogonio {
 
-// Where plugins are looked for, in order: $PHOTOGONIO_PLUGIN_DIR when set; `../lib/photogonio`
-// beside the executable or shared object that holds the library (the installed layout and the
+// Where plugins are looked for, in order: $PHOTOGONIO_PLUGIN_DIR when set; from the folder of
+// the executable or shared object that holds the library, the installed layout's path from the
+// executables to the plugins (`../lib/photogonio` on most systems) and `../lib/photogonio` (the
 // build tree's); the installed plugin directory; the build tree's plugin directory.
 std::vector<std::filesystem::path> plugin_directories();
 
