@@ -72,7 +72,7 @@ std::string sensitivity_plot(const colour::Camera& camera, const colour::ColourM
   return plot_figure(p,
                      "Left: the camera's spectral sensitivities Q_k(λ). Right: the CIE colour-matching "
                      "functions (solid) and their least-squares estimate from the sensitivities through M̂ "
-                     "(dashed), Paper II Eq 5",
+                     "(dashed) [PaperII, Eq 5]",
                      page);
 }
 
@@ -199,7 +199,7 @@ std::string chromaticity_section(const RunData& run, const std::vector<FitEvalua
           run.matrix->how + ".") +
       plot_figure(p, "u'v' chromaticity of every usable sample: measured and fitted", page);
   if (!table.empty())
-    body += "<h3>ΔE_u'v' between measured and fitted chromaticity (Paper VI Eq 13)</h3>" +
+    body += "<h3>ΔE_u'v' between measured and fitted chromaticity [PaperVI, Eq 13]</h3>" +
             html_table({"model", "mean ΔE_u'v'", "median ΔE_u'v'", "max ΔE_u'v'", "mean ΔE00"}, table);
   return body;
 }
