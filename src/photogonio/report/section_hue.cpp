@@ -82,7 +82,7 @@ std::string hue_shift_figure(const RunData& run, const std::vector<FitEvaluation
   p.width_px = 1150;
   p.height_px = 330 * grid_rows + 60;
   s << "set xlabel 'signed in-plane θ_r (deg)'\nset ylabel 'hue angle h_{ab} (deg)'\n"
-    << "set key outside below center horizontal font ',9'\n"
+    << "set key outside below center horizontal font ',9' samplen 2 width -3\n"
     << "set multiplot layout " << grid_rows << "," << cols << "\n";
   for (const auto& panel : panels) s << panel;
   s << "unset multiplot\n";
