@@ -64,13 +64,7 @@ void run_export(const ExportArgs& a) {
   o.scene = scene;
   o.lighting.kind = a.light;
   o.lighting.strength = a.strength;
-  if (!a.light_dir.empty()) {
-    if (a.light_dir.size() != 3) throw InputError("--light-dir", 0, "", "three numbers x,y,z expected");
-    o.lighting.direction = Eigen::Vector3d(a.light_dir[0], a.light_dir[1], a.light_dir[2]);
-    if (!(o.lighting.direction.norm() > 0.0))
-      throw InputError("--light-dir", 0, "", "a non-zero direction expected");
-    o.lighting.direction.normalize();
-  }
+  if (!a.light_dir.empty()) o.lighting.direction = render::light_direction(a.light_dir);
   o.width_px = a.width;
   o.height_px = a.height;
   o.spp = a.spp;
@@ -241,10 +235,7 @@ void run_blender(const BlenderArgs& a) {
   so.lighting.kind = a.light;
   so.lighting.strength = a.strength;
   so.lighting.light_id = a.light_id;
-  if (!a.light_dir.empty()) {
-    if (a.light_dir.size() != 3) throw InputError("--light-dir", 0, "", "three numbers x,y,z expected");
-    so.lighting.direction = Eigen::Vector3d(a.light_dir[0], a.light_dir[1], a.light_dir[2]);
-  }
+  if (!a.light_dir.empty()) so.lighting.direction = render::light_direction(a.light_dir);
   auto make_with = [&](const render::SceneOptions& opt) {
     return [&, opt](std::shared_ptr<const render::Reflectance> m) {
       return render::make_scene(scene_name, std::move(m), opt, setup ? &*setup : nullptr);

@@ -92,10 +92,7 @@ void run_render(const RenderArgs& a) {
   so.lighting.kind = a.light;
   so.lighting.strength = a.strength;
   so.lighting.light_id = a.light_id;
-  if (!a.light_dir.empty()) {
-    if (a.light_dir.size() != 3) throw InputError("--light-dir", 0, "", "three numbers x,y,z expected");
-    so.lighting.direction = Eigen::Vector3d(a.light_dir[0], a.light_dir[1], a.light_dir[2]).normalized();
-  }
+  if (!a.light_dir.empty()) so.lighting.direction = render::light_direction(a.light_dir);
   if (a.width < 1 || a.height < 1 || a.width > 16384 || a.height > 16384)
     throw InputError("--width/--height", 0, "", "image size must be 1..16384 pixels");
   auto make = [&](std::shared_ptr<const render::Reflectance> m) {

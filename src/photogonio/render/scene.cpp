@@ -82,6 +82,14 @@ double Scene::white_radiance() const {
   return best > 0.0 ? best / kPi : 1.0;
 }
 
+Eigen::Vector3d light_direction(const std::vector<double>& xyz, const std::string& field) {
+  if (xyz.size() != 3) throw InputError(field, 0, "", "three numbers x,y,z expected");
+  const Eigen::Vector3d d(xyz[0], xyz[1], xyz[2]);
+  if (!d.allFinite() || !(d.norm() > 0.0))
+    throw InputError(field, 0, "", "the light's direction must be a finite non-zero vector x,y,z");
+  return d.normalized();
+}
+
 namespace {
 
 // The light's strength must be a finite number >= 0 and a point or directional light's direction

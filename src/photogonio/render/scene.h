@@ -70,6 +70,10 @@ struct LightingSpec {
   std::string light_id;  // "setup": which light (default: first)
 };
 
+// A light direction given as three numbers x,y,z (the CLI's --light-dir), normalised. Anything
+// but three finite numbers of a non-zero vector is an InputError naming `field`.
+Eigen::Vector3d light_direction(const std::vector<double>& xyz, const std::string& field = "--light-dir");
+
 struct SceneOptions {
   int width_px = 256, height_px = 256;
   LightingSpec lighting;
