@@ -86,10 +86,8 @@ void run_export(const ExportArgs& a) {
 
   const auto model = brdf::load_model(a.model);
   std::optional<colour::ColourMatrix> matrix;
-  if (!a.matrix.empty()) matrix = colour::read_matrix_json(a.matrix);
-  // Without --matrix, the run's M̂ when the model sits in a run directory.
-  if (!matrix)
-    if (auto run = render::run_matrix_beside(a.model, model->channels())) matrix = std::move(run->matrix);
+  if (auto chosen = render::display_matrix(a.matrix, a.model, model->channels()))
+    matrix = std::move(chosen->matrix);
   const auto colour =
       render::make_colour_transform(render::parse_colour_mode(a.colour_mode), model->channels(), matrix);
   o.colour_space = colour.mode == render::ColourMode::camera
@@ -217,12 +215,9 @@ void run_blender(const BlenderArgs& a) {
   std::shared_ptr<const brdf::Model> model = brdf::load_model(a.model);
   std::optional<colour::ColourMatrix> matrix;
   std::string matrix_source;
-  if (!a.matrix.empty()) {
-    matrix = colour::read_matrix_json(a.matrix);
-    matrix_source = a.matrix;
-  } else if (auto run = render::run_matrix_beside(a.model, model->channels())) {
-    matrix = run->matrix;
-    matrix_source = run->path.string();
+  if (auto chosen = render::display_matrix(a.matrix, a.model, model->channels())) {
+    matrix = std::move(chosen->matrix);
+    matrix_source = chosen->path.string();
   }
   const auto colour =
       render::make_colour_transform(render::parse_colour_mode(a.colour_mode), model->channels(), matrix);

@@ -83,8 +83,6 @@ void run_render(const RenderArgs& a) {
   }
   std::optional<geometry::Setup> setup;
   if (!a.setup.empty()) setup = geometry::load_setup(a.setup);
-  std::optional<colour::ColourMatrix> matrix;
-  if (!a.matrix.empty()) matrix = colour::read_matrix_json(a.matrix);
 
   render::SceneOptions so;
   so.width_px = a.width;
@@ -121,9 +119,9 @@ void run_render(const RenderArgs& a) {
               : render::load_reflectance(a.material, model_camera(a), model_camera(a).empty() ? "" : a.spd);
   const render::Scene probe = make(truth);
   display.exposure = std::pow(2.0, a.exposure_ev) / probe.white_radiance();
-  // Without --matrix, the run's M̂ when the material sits in a run directory.
-  if (!matrix)
-    if (auto run = render::run_matrix_beside(a.material, truth->channels())) matrix = std::move(run->matrix);
+  std::optional<colour::ColourMatrix> matrix;
+  if (auto chosen = render::display_matrix(a.matrix, a.material, truth->channels()))
+    matrix = std::move(chosen->matrix);
   const auto colour = render::make_colour_transform(mode, truth->channels(), matrix);
   nlohmann::json meta{{"scene", a.scene},
                       {"lighting", probe.environment ? probe.environment->description() : a.light},

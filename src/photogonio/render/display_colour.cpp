@@ -51,6 +51,13 @@ std::optional<RunMatrix> run_matrix_beside(const std::filesystem::path& material
   return RunMatrix{std::move(m), path};
 }
 
+std::optional<RunMatrix> display_matrix(const std::string& matrix_option,
+                                        const std::filesystem::path& material,
+                                        const std::vector<std::string>& channels) {
+  if (!matrix_option.empty()) return RunMatrix{colour::read_matrix_json(matrix_option), matrix_option};
+  return run_matrix_beside(material, channels);
+}
+
 nlohmann::json ColourTransform::to_json() const {
   nlohmann::json j{{"mode", std::string(enum_name(mode))},
                    {"channels", channels},

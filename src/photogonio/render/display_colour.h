@@ -63,6 +63,11 @@ struct RunMatrix {
 };
 std::optional<RunMatrix> run_matrix_beside(const std::filesystem::path& material,
                                            const std::vector<std::string>& channels);
+// The M̂ a picture of `material` is shown through: the file `matrix_option` (--matrix) when
+// given, else the run's beside the material (run_matrix_beside), else none.
+std::optional<RunMatrix> display_matrix(const std::string& matrix_option,
+                                        const std::filesystem::path& material,
+                                        const std::vector<std::string>& channels);
 
 // Output-space linear image: out(x, y, k) = to_output · c(x, y).
 std::vector<float> to_output_space(const RenderImage& img, const ColourTransform& t);
