@@ -44,6 +44,7 @@ struct RenderArgs {
   std::string setup;
   int width = 512, height = 512, spp = 64, bounces = 3, threads = 0;
   std::string sampling = "mis";
+  std::string sampler = "sobol";
   std::string colour_mode = "srgb";
   std::string matrix;
   std::string camera = "rgb";
@@ -101,6 +102,7 @@ void run_render(const RenderArgs& a) {
   ro.max_bounces = a.bounces;
   ro.seed = a.common.seed;
   ro.sampling = render::parse_sampling(a.sampling);
+  ro.sequence = parse_enum<render::SampleSequence>(a.sampler, "--sampler");
   ro.threads = a.threads;
   ro.environment_background = a.background;
   if (!a.common.quiet) ro.progress = render::stderr_progress_bar("render");
@@ -127,13 +129,16 @@ void run_render(const RenderArgs& a) {
                       {"lighting", probe.environment ? probe.environment->description() : a.light},
                       {"white_radiance", probe.white_radiance()},
                       {"sampling", render::sampling_name(ro.sampling)},
+                      {"sampler", std::string(enum_name(ro.sequence))},
                       {"max_bounces", a.bounces},
                       {"seed", a.common.seed},
                       {"material", truth->description()},
                       {"material_sampling", truth->sampling_name()}};
   Provenance prov{cli::invocation(), inputs, {}, a.common.seed};
-  prov.options = {{"scene", a.scene}, {"light", a.light},        {"width", a.width},   {"height", a.height},
-                  {"spp", a.spp},     {"colour", a.colour_mode}, {"camera", a.camera}, {"spd", a.spd}};
+  prov.options = {{"scene", a.scene},    {"light", a.light}, {"width", a.width},
+                  {"height", a.height},  {"spp", a.spp},     {"colour", a.colour_mode},
+                  {"camera", a.camera},  {"spd", a.spd},     {"sampling", a.sampling},
+                  {"sampler", a.sampler}};
   meta["provenance"] = provenance_json(prov);
 
   if (!comparing) {
@@ -215,6 +220,8 @@ const photogonio::cli::CommandSpec render_command{
           .capture_default_str()
           .at_least(1);
       cmd.add_option("--sampling", a->sampling, "mis | material | light").capture_default_str();
+      cmd.add_option("--sampler", a->sampler, "sobol (scrambled low-discrepancy points) | independent")
+          .capture_default_str();
       cmd.add_option("--threads", a->threads, "threads (0 = all cores)").capture_default_str().at_least(0);
       cmd.add_option("--colour", a->colour_mode,
                      "srgb (display colour: M̂ of --matrix or the run's camera_to_xyz.json) | camera")

@@ -66,19 +66,46 @@ TEST(Furnace, LambertSphereUnderUniformEnvironmentWithMisAndLightSampling) {
   opts.lighting.strength = 2.0;
   const Scene scene = sphere_scene(lambert(0.2, 0.5, 0.8), opts);
   const double expected[3] = {0.4, 1.0, 1.6};
-  for (Sampling s : {Sampling::mis, Sampling::light}) {
-    RenderOptions ro;
-    ro.samples_per_pixel = 64;
-    ro.sampling = s;
-    ro.environment_background = false;
-    ro.jitter = false;
-    const auto img = render(scene, ro);
-    const auto st = object_stats(img, expected);
-    for (int c = 0; c < 3; ++c)
-      EXPECT_NEAR(st.mean[c] / expected[c], 1.0, 0.01) << sampling_name(s) << " channel " << c;
-    // Per pixel (64 samples): light sampling alone wastes half its draws below the horizon.
-    EXPECT_LT(st.max_rel_dev, s == Sampling::mis ? 0.35 : 0.6) << sampling_name(s);
-  }
+  for (Sampling s : {Sampling::mis, Sampling::light})
+    for (SampleSequence q : {SampleSequence::sobol, SampleSequence::independent}) {
+      RenderOptions ro;
+      ro.samples_per_pixel = 4;
+      ro.sampling = s;
+      ro.sequence = q;
+      ro.environment_background = false;
+      ro.jitter = false;
+      const auto img = render(scene, ro);
+      const auto st = object_stats(img, expected);
+      ASSERT_GT(st.pixels, 100);
+      // A uniform environment is drawn cosine-weighted about the normal, the density of the
+      // Lambertian's own sampling: each light sample, each material sample and so their
+      // MIS-weighted sum is exactly ρ·L, whatever the numbers.
+      EXPECT_LT(st.max_rel_dev, 1e-6) << sampling_name(s) << " " << enum_name(q);
+    }
+}
+
+TEST(Furnace, LambertSphereUnderANonUniformMapConvergesToTheMapsIrradianceOverPi) {
+  // A map that is uniform but for one darker pixel is sampled by its 2D distribution, not the
+  // cosine shortcut: the furnace still holds for the mean to Monte Carlo accuracy.
+  auto opts = small("uniform");
+  opts.lighting.strength = 2.0;
+  Scene scene = sphere_scene(lambert(0.2, 0.5, 0.8), opts);
+  ASSERT_TRUE(scene.environment->constant());
+  const int w = scene.environment->width(), h = scene.environment->height();
+  std::vector<float> map(static_cast<std::size_t>(w) * h * 3, 2.0f);
+  map[0] = map[1] = map[2] = 1.9f;  // the top-left pixel (near the pole: a tiny solid angle)
+  scene.environment = std::make_shared<Environment>(w, h, 3, map, "almost uniform");
+  ASSERT_FALSE(scene.environment->constant());
+  RenderOptions ro;
+  ro.samples_per_pixel = 64;
+  ro.environment_background = false;
+  ro.jitter = false;
+  const auto img = render(scene, ro);
+  const double expected[3] = {0.4, 1.0, 1.6};
+  const auto st = object_stats(img, expected);
+  // The dark pixel lowers the irradiance by less than 0.1 %; 64 samples per pixel over a few
+  // hundred pixels give the mean to well under 1 %.
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(st.mean[c] / expected[c], 1.0, 0.01) << "channel " << c;
 }
 
 // Solves the camera ray against the unit sphere independently of the renderer's sphere.

@@ -24,6 +24,8 @@ Environment::Environment(int width, int height, int channels, std::vector<float>
 }
 
 void Environment::build_distribution() {
+  constant_ = !radiance_.empty() && std::all_of(radiance_.begin(), radiance_.end(),
+                                                [&](float v) { return v == radiance_.front(); });
   // Pixel weight: mean radiance over channels × sin θ (the solid angle of a lat-long pixel).
   conditional_cdf_.assign(static_cast<std::size_t>(height_) * (width_ + 1), 0.0);
   marginal_cdf_.assign(height_ + 1, 0.0);

@@ -30,6 +30,10 @@ class Environment {
   // Draws a direction with density pdf (1/sr, solid angle); false if the map is black.
   bool sample(double u1, double u2, Eigen::Vector3d& d, double& pdf) const;
   double pdf(const Eigen::Vector3d& d) const;
+  // true when every pixel holds the same radiance in every channel (a uniform environment): the
+  // integrator then draws light directions cosine-weighted about the normal, which is exact
+  // importance sampling of L cos θ, instead of over the whole sphere, half of it below the surface.
+  bool constant() const { return constant_; }
   // Irradiance E = ∫ L cos θ dω on a surface with unit normal n (channel c), unshadowed,
   // summed over the map's pixels.
   std::vector<double> irradiance(const Eigen::Vector3d& n) const;
@@ -47,6 +51,7 @@ class Environment {
   std::vector<double> conditional_cdf_;  // height × (width + 1)
   std::vector<double> row_weight_;       // Σ over the row of the pixel weights
   double total_weight_ = 0.0;
+  bool constant_ = false;
 };
 
 // The same radiance L in every direction (the furnace test).

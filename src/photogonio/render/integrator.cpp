@@ -9,8 +9,10 @@
 #include <iostream>
 #include <memory>
 
+#include "photogonio/brdf/sampling.h"
 #include "photogonio/core/error.h"
 #include "photogonio/render/sampler.h"
+#include "photogonio/render/sobol_sampler.h"
 
 namespace photogonio::render {
 
@@ -54,19 +56,26 @@ struct PathTracer {
     return h.point + (dir.dot(h.geometric_normal) >= 0.0 ? eps : -eps) * h.geometric_normal;
   }
 
-  Channels trace(Ray ray, Sampler& rng, bool& hit_object) const {
+  template <class Rng>
+  Channels trace(Ray ray, Rng& rng, bool& hit_object) const {
     Channels radiance = Channels::Zero(n), throughput = Channels::Ones(n), f(n), le(n);
     const Environment* env = scene.environment.get();
     const bool sample_env = env && opt.sampling != Sampling::material;
     const bool hit_env = env && opt.sampling != Sampling::light;
-    double prev_pdf = 0.0;  // density of the material sample that produced `ray` (0 for camera rays)
+    const bool env_cosine = env && env->constant();
+    // The light strategy's density of a direction (l in the local frame, wl in the world).
+    const auto env_pdf = [&](const Eigen::Vector3d& l, const Eigen::Vector3d& wl) {
+      return env_cosine ? brdf::cosine_hemisphere_pdf(l) : env->pdf(wl);
+    };
+    double prev_pdf = 0.0;      // density of the material sample that produced `ray` (0 for camera rays)
+    double prev_env_pdf = 0.0;  // the light strategy's density of that direction
     hit_object = false;
     for (int depth = 0;; ++depth) {
       Hit hit;
       if (!scene.intersect(ray, hit)) {
         if (env && (depth == 0 ? opt.environment_background : hit_env)) {
           env->radiance(ray.dir, le.data());
-          const double w = (depth > 0 && sample_env) ? power_heuristic(prev_pdf, env->pdf(ray.dir)) : 1.0;
+          const double w = (depth > 0 && sample_env) ? power_heuristic(prev_pdf, prev_env_pdf) : 1.0;
           radiance += throughput * le * w;
         }
         break;
@@ -100,12 +109,22 @@ struct PathTracer {
         for (int c = 0; c < n; ++c) radiance[c] += throughput[c] * f[c] * light.irradiance[c] * l.z();
       }
       // Environment sampling (next-event estimation), MIS-weighted against the material's density.
-      const double ue1 = rng.next(), ue2 = rng.next();
+      double ue1 = 0.0, ue2 = 0.0;
+      rng.next2d(ue1, ue2);
       if (sample_env) {
-        Eigen::Vector3d wl;
+        Eigen::Vector3d wl, l;
         double pdf_l = 0.0;
-        if (env->sample(ue1, ue2, wl, pdf_l)) {
-          const Eigen::Vector3d l = frame.to_local(wl);
+        bool drawn = false;
+        if (env_cosine) {
+          l = brdf::sample_cosine_hemisphere(ue1, ue2);
+          pdf_l = brdf::cosine_hemisphere_pdf(l);
+          wl = frame.to_world(l);
+          drawn = pdf_l > 0.0;
+        } else if (env->sample(ue1, ue2, wl, pdf_l)) {
+          l = frame.to_local(wl);
+          drawn = true;
+        }
+        if (drawn) {
           if (l.z() > 0.0 && wl.dot(hit.geometric_normal) > 0.0 &&
               !scene.occluded({offset(hit, wl), wl}, std::numeric_limits<double>::infinity())) {
             mat.eval(l, wo, f.data());
@@ -116,7 +135,8 @@ struct PathTracer {
         }
       }
       // Material sampling: continues the path.
-      const double um1 = rng.next(), um2 = rng.next();
+      double um1 = 0.0, um2 = 0.0;
+      rng.next2d(um1, um2);
       if (depth + 1 >= opt.max_bounces && !hit_env) break;
       Eigen::Vector3d l;
       double pdf_m = 0.0;
@@ -128,12 +148,13 @@ struct PathTracer {
       if (wl.dot(hit.geometric_normal) <= 0.0) break;
       ray = {offset(hit, wl), wl};
       prev_pdf = pdf_m;
+      prev_env_pdf = sample_env ? env_pdf(l, wl) : 0.0;
       // After the last bounce only the environment hit is counted (no further scattering).
       if (depth + 1 >= opt.max_bounces) {
         Hit h2;
         if (!scene.intersect(ray, h2) && hit_env) {
           env->radiance(ray.dir, le.data());
-          radiance += throughput * le * (sample_env ? power_heuristic(prev_pdf, env->pdf(ray.dir)) : 1.0);
+          radiance += throughput * le * (sample_env ? power_heuristic(prev_pdf, prev_env_pdf) : 1.0);
         }
         break;
       }
@@ -177,15 +198,24 @@ RenderImage render(const Scene& scene, const RenderOptions& options) {
       for (int x = 0; x < img.width; ++x) {
         const std::size_t p = static_cast<std::size_t>(y) * img.width + x;
         double* acc = &sum[p * n];
-        for (int s = first; s < last; ++s) {
-          Sampler rng(options.seed, p, static_cast<std::uint64_t>(s));
-          const double u_x = rng.next(), u_y = rng.next();
+        const auto one_sample = [&](auto& rng) {
+          double u_x = 0.0, u_y = 0.0;
+          rng.next2d(u_x, u_y);
           const double jx = options.jitter ? u_x - 0.5 : 0.0, jy = options.jitter ? u_y - 0.5 : 0.0;
           bool hit = false;
           const Channels L = tracer.trace(cam.ray(x + jx, y + jy), rng, hit);
           if (hit) img.object[p] = 1;
           for (int c = 0; c < n; ++c)
             if (std::isfinite(L[c])) acc[c] += L[c];
+        };
+        for (int s = first; s < last; ++s) {
+          if (options.sequence == SampleSequence::sobol) {
+            SobolSampler rng(options.seed, p, static_cast<std::uint64_t>(s));
+            one_sample(rng);
+          } else {
+            Sampler rng(options.seed, p, static_cast<std::uint64_t>(s));
+            one_sample(rng);
+          }
         }
       }
     });

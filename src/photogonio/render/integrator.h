@@ -2,10 +2,13 @@
 // Physically based Monte Carlo rendering of a Scene: unidirectional path tracing with next-event
 // estimation, and multiple importance sampling ([Veach1995], power heuristic β = 2)
 // between the environment's importance sampling and the material's own sampling (the model's
-// lobe sampling where it has one, the cosine-weighted hemisphere otherwise). Point and
-// directional lights are sampled explicitly. Progressive: the image is refined pass by pass;
-// every sample's random numbers depend only on (seed, pixel, sample index), so the result is
-// the same for a seed whatever the number of threads.
+// lobe sampling where it has one, the cosine-weighted hemisphere otherwise). A uniform
+// environment is sampled cosine-weighted about the normal (exact importance sampling of
+// L cos θ); a map by its luminance. Point and directional lights are sampled explicitly.
+// The sample points are a scrambled Sobol sequence (render/sobol_sampler.h) unless independent
+// numbers are asked for. Progressive: the image is refined pass by pass; every sample's numbers
+// depend only on (seed, pixel, sample index), so the result is the same for a seed whatever the
+// number of threads.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -28,6 +31,15 @@ inline constexpr EnumEntry<Sampling> kSamplingNames[] = {{Sampling::mis, "mis"},
                                                          {Sampling::material, "cosine"},
                                                          {Sampling::material, "bsdf"}};
 constexpr EnumTable<Sampling> enum_table(Sampling) { return {"sampling", kSamplingNames}; }
+// Where each sample's numbers come from.
+enum class SampleSequence {
+  sobol,        // shuffled, Owen-scrambled Sobol points per pair of dimensions (default)
+  independent,  // a SplitMix64 stream per (seed, pixel, sample): plain Monte Carlo
+};
+inline constexpr EnumEntry<SampleSequence> kSampleSequenceNames[] = {
+    {SampleSequence::sobol, "sobol"}, {SampleSequence::independent, "independent"}};
+constexpr EnumTable<SampleSequence> enum_table(SampleSequence) { return {"sampler", kSampleSequenceNames}; }
+
 Sampling parse_sampling(const std::string& name);  // "mis" | "material" | "light"; InputError otherwise
 std::string sampling_name(Sampling s);
 
@@ -36,6 +48,7 @@ struct RenderOptions {
   int max_bounces = 3;  // 1 = direct light only
   std::uint64_t seed = 1;
   Sampling sampling = Sampling::mis;
+  SampleSequence sequence = SampleSequence::sobol;
   int threads = 0;                     // 0 = all cores (TBB default)
   int samples_per_pass = 0;            // 0 = about 16 passes
   bool environment_background = true;  // camera rays that miss show the environment (else 0)

@@ -23,6 +23,11 @@ class Sampler {
     state_ += 0x9e3779b97f4a7c15ULL;
     return static_cast<double>(splitmix64_mix(state_) >> 11) * 0x1.0p-53;
   }
+  // Two successive numbers.
+  void next2d(double& u1, double& u2) {
+    u1 = next();
+    u2 = next();
+  }
 
  private:
   std::uint64_t state_;
