@@ -24,6 +24,15 @@ TEST(Sobol, TheFirstTwoDimensionsFollowTheirDirectionNumbers) {
     EXPECT_DOUBLE_EQ(sobol_dimension0(i) * 0x1.0p-32, vdc[i]) << i;
     EXPECT_DOUBLE_EQ(sobol_dimension1(i) * 0x1.0p-32, second[i]) << i;
   }
+  // Every 32-bit index against the definition: the XOR of the direction numbers of its set bits.
+  std::uint32_t state = 12345u;
+  for (int k = 0; k < 100000; ++k) {
+    state = state * 1664525u + 1013904223u;
+    std::uint32_t expected = 0, direction = 0x80000000u;
+    for (int bit = 0; bit < 32; ++bit, direction ^= direction >> 1)
+      if ((state >> bit) & 1u) expected ^= direction;
+    ASSERT_EQ(sobol_dimension1(state), expected) << state;
+  }
   EXPECT_EQ(reverse_bits32(1u), 0x80000000u);
   EXPECT_EQ(reverse_bits32(0x12345678u), 0x1e6a2c48u);
 }

@@ -1,6 +1,7 @@
 // GGX / Trowbridge–Reitz microfacet model ([Walter2007]; [Heitz2014]):
 // f = kd/π + D G₂ F / (4 cosθi cosθr), anisotropic TR D, height-correlated Smith G₂
 // [Heitz2014, Eq 99], Schlick F.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -94,22 +95,40 @@ class Ggx final : public Model {
 
  protected:
   double lobe_sampling_weight() const override { return lobe_mix_weight(mean_value(0), mean_value(1)); }
-  // Half vector with density D(h) cosθh: φ = atan(αy/αx tan 2πu2), tan²θh = α_φ² u1/(1 − u1)
-  // ([Walter2007, Eq 35–36], anisotropic form of [Burley2012]).
+  // The specular share follows Schlick's F at the view (the lobe's albedo rises towards 1 at
+  // grazing views while the diffuse albedo kd stays), within the same [0.1, 0.9].
+  double lobe_sampling_weight_at(const Eigen::Vector3d& v) const override {
+    if (!(lobe_sampling_weight() > 0.0)) return 0.0;
+    return lobe_mix_weight(mean_value(0), fresnel_schlick(std::clamp(v.z(), 0.0, 1.0), mean_value(1)));
+  }
+  // Visible normals [Heitz2018]: h is drawn with density D_v(h) = G₁(v) max(0, v·h) D(h) / v_z
+  // [Heitz2018, Eq 1] (stretch v to the unit-roughness configuration, draw a point on the
+  // projected hemisphere, unstretch), so that f cos θ_l / pdf of the specular term is F G₂/G₁ ≤ 1
+  // however grazing v is. With the reflection's Jacobian 1/(4 v·h) [Walter2007, Eq 14],
+  // l = reflect(v, h) has density G₁(v) D(h) / (4 v_z).
   Eigen::Vector3d sample_lobe(const Eigen::Vector3d& v, double u1, double u2) const override {
     const double ax = mean_value(2), ay = mean_value(isotropic_ ? 2 : 3);
-    double phi = std::atan(ay / ax * std::tan(2.0 * kPi * u2));
-    if (u2 > 0.25 && u2 <= 0.75) phi += kPi;
-    const double cp = std::cos(phi), sp = std::sin(phi);
-    const double a2 = 1.0 / (cp * cp / (ax * ax) + sp * sp / (ay * ay));
-    const double tan2 = a2 * u1 / (1.0 - u1);
-    return reflect(v, half_from_angles(1.0 / std::sqrt(1.0 + tan2), phi));
+    const Eigen::Vector3d vh = Eigen::Vector3d(ax * v.x(), ay * v.y(), v.z()).normalized();
+    const double len2 = vh.x() * vh.x() + vh.y() * vh.y();
+    const Eigen::Vector3d t1 = len2 > 0.0
+                                   ? Eigen::Vector3d(Eigen::Vector3d(-vh.y(), vh.x(), 0.0) / std::sqrt(len2))
+                                   : Eigen::Vector3d(Eigen::Vector3d::UnitX());
+    const Eigen::Vector3d t2 = vh.cross(t1);
+    const double r = std::sqrt(u1), phi = 2.0 * kPi * u2;
+    const double p1 = r * std::cos(phi);
+    const double s = 0.5 * (1.0 + vh.z());
+    const double p2 = (1.0 - s) * std::sqrt(std::max(0.0, 1.0 - p1 * p1)) + s * r * std::sin(phi);
+    const Eigen::Vector3d nh = p1 * t1 + p2 * t2 + std::sqrt(std::max(0.0, 1.0 - p1 * p1 - p2 * p2)) * vh;
+    const Eigen::Vector3d h = Eigen::Vector3d(ax * nh.x(), ay * nh.y(), std::max(0.0, nh.z())).normalized();
+    return reflect(v, h);
   }
   double lobe_pdf(const Eigen::Vector3d& v, const Eigen::Vector3d& l) const override {
     const double ax = mean_value(2), ay = mean_value(isotropic_ ? 2 : 3);
+    if (!(v.z() > 0.0)) return 0.0;
     const Eigen::Vector3d h = (l + v).normalized();
-    if (!(h.z() > 0.0)) return 0.0;
-    return half_to_light_pdf(ggx_d(h.x(), h.y(), h.z(), ax, ay) * h.z(), v, h);
+    if (!(h.z() > 0.0) || !(v.dot(h) > 0.0)) return 0.0;
+    const double g1 = 1.0 / (1.0 + ggx_lambda(v.x(), v.y(), v.z(), ax, ay));
+    return g1 * ggx_d(h.x(), h.y(), h.z(), ax, ay) / (4.0 * v.z());
   }
 
  private:

@@ -142,7 +142,7 @@ double Model::lobe_pdf(const Eigen::Vector3d&, const Eigen::Vector3d& l) const {
 
 bool Model::sample(const Eigen::Vector3d& v, double u1, double u2, Eigen::Vector3d& l,
                    double& pdf_out) const {
-  const double w = lobe_sampling_weight();
+  const double w = lobe_sampling_weight_at(v);
   if (w > 0.0 && u1 < w) {
     l = sample_lobe(v, u1 / w, u2);
   } else {
@@ -156,7 +156,7 @@ bool Model::sample(const Eigen::Vector3d& v, double u1, double u2, Eigen::Vector
 
 double Model::pdf(const Eigen::Vector3d& v, const Eigen::Vector3d& l) const {
   if (!(l.z() > 0.0) || !(v.z() > 0.0)) return 0.0;
-  const double w = lobe_sampling_weight();
+  const double w = lobe_sampling_weight_at(v);
   const double p_cos = cosine_hemisphere_pdf(l);
   if (w <= 0.0) return p_cos;
   return w * lobe_pdf(v, l) + (1.0 - w) * p_cos;

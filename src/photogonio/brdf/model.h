@@ -102,7 +102,7 @@ class Model {
   // approximates f_r(l, v) cos θ_l, and returns its solid-angle density pdf (1/sr). Returns
   // false (l, pdf unspecified) when the draw falls below the surface. The default samples the
   // cosine-weighted hemisphere; models with a specular lobe mix lobe sampling (probability
-  // lobe_sampling_weight()) with cosine sampling, and pdf() is the density of that mixture.
+  // lobe_sampling_weight_at(v)) with cosine sampling, and pdf() is the density of that mixture.
   virtual bool sample(const Eigen::Vector3d& v, double u1, double u2, Eigen::Vector3d& l, double& pdf) const;
   // The density that sample() draws l with, for multiple-importance weighting (1/sr).
   virtual double pdf(const Eigen::Vector3d& v, const Eigen::Vector3d& l) const;
@@ -133,6 +133,13 @@ class Model {
   // lobe (0 = cosine sampling only), a lobe draw (may return a direction below the surface) and
   // the lobe's solid-angle density of l.
   virtual double lobe_sampling_weight() const { return 0.0; }
+  // The probability of a lobe draw for view v (sample() and pdf() use this one): by default
+  // lobe_sampling_weight(); a model whose lobe grows towards grazing views (a Fresnel factor)
+  // can follow it, keeping it in (0, 1) wherever lobe_sampling_weight() is.
+  virtual double lobe_sampling_weight_at(const Eigen::Vector3d& v) const {
+    (void)v;
+    return lobe_sampling_weight();
+  }
   virtual Eigen::Vector3d sample_lobe(const Eigen::Vector3d& v, double u1, double u2) const;
   virtual double lobe_pdf(const Eigen::Vector3d& v, const Eigen::Vector3d& l) const;
 

@@ -29,8 +29,8 @@ class SobolSampler {
   void next2d(double& u1, double& u2);
 
  private:
-  std::uint64_t key_;  // hash of (seed, pixel)
-  std::uint32_t index_;
+  std::uint64_t key_;             // hash of (seed, pixel)
+  std::uint32_t reversed_index_;  // the sample index, bits reversed
   std::uint32_t pair_ = 0;
 };
 
