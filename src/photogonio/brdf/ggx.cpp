@@ -41,18 +41,19 @@ class Ggx final : public Model {
   void eval(const DirectionBatch& d, Eigen::Ref<Eigen::ArrayXXd> f) const override {
     const std::size_t nc = channel_count();
     const std::size_t kx = 2, ky = isotropic_ ? 2 : 3;
-    std::vector<double> kd(nc), f0(nc), ax(nc), ay(nc);
+    // Per-thread tables: a renderer evaluates one direction pair at a time, where allocating
+    // them per call would cost more than the evaluation.
+    thread_local std::vector<double> tables;
+    tables.resize(4 * nc);
+    double *kd = tables.data(), *f0 = kd + nc, *ax = f0 + nc, *ay = ax + nc;
     for (std::size_t c = 0; c < nc; ++c) {
       kd[c] = value(0, c) / kPi;
       f0[c] = value(1, c);
       ax[c] = value(kx, c);
       ay[c] = value(ky, c);
     }
-    const simd::GgxTables t{.shared = !specs_[kx].per_channel && !specs_[ky].per_channel,
-                            .kd = kd.data(),
-                            .f0 = f0.data(),
-                            .ax = ax.data(),
-                            .ay = ay.data()};
+    const simd::GgxTables t{
+        .shared = !specs_[kx].per_channel && !specs_[ky].per_channel, .kd = kd, .f0 = f0, .ax = ax, .ay = ay};
     simd::ggx(simd::pairs_of(d), t, simd::columns_of(f));
   }
   void eval_scalar(const DirectionBatch& d, Eigen::Ref<Eigen::ArrayXXd> f) const override {

@@ -56,7 +56,7 @@ std::size_t Environment::pixel_of(const Eigen::Vector3d& d) const {
 }
 
 void Environment::radiance(const Eigen::Vector3d& d, double* out) const {
-  const std::size_t p = pixel_of(d);
+  const std::size_t p = constant_ ? 0 : pixel_of(d);
   for (int c = 0; c < channels_; ++c) out[c] = radiance_[p * channels_ + c];
 }
 
