@@ -24,6 +24,8 @@ Environment::Environment(int width, int height, int channels, std::vector<float>
 }
 
 void Environment::build_distribution() {
+  constant_ = !radiance_.empty() && std::all_of(radiance_.begin(), radiance_.end(),
+                                                [&](float v) { return v == radiance_.front(); });
   // Pixel weight: mean radiance over channels × sin θ (the solid angle of a lat-long pixel).
   conditional_cdf_.assign(static_cast<std::size_t>(height_) * (width_ + 1), 0.0);
   marginal_cdf_.assign(height_ + 1, 0.0);
@@ -54,7 +56,7 @@ std::size_t Environment::pixel_of(const Eigen::Vector3d& d) const {
 }
 
 void Environment::radiance(const Eigen::Vector3d& d, double* out) const {
-  const std::size_t p = pixel_of(d);
+  const std::size_t p = constant_ ? 0 : pixel_of(d);
   for (int c = 0; c < channels_; ++c) out[c] = radiance_[p * channels_ + c];
 }
 
