@@ -1,0 +1,553 @@
+#include "photogonio/measure/capture_init.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "photogonio/core/csv.h"
+#include "photogonio/core/error.h"
+#include "photogonio/geometry/batch_geometry.h"
+#include "photogonio/geometry/pixel_geometry.h"
+#include "photogonio/geometry/usable_region.h"
+#include "photogonio/imaging/image_io.h"
+#include "photogonio/measure/manifest_writer.h"
+
+namespace photogonio::measure {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string fmt(double v, int digits = 3) {
+  std::ostringstream o;
+  o.precision(digits);
+  o << v;
+  return o.str();
+}
+
+std::string rows_text(const RowBand& b) {
+  return "[" + std::to_string(b.begin) + ", " + std::to_string(b.end) + ")";
+}
+
+// The saturation threshold (black-subtracted DN) of an image; +inf when the file states none.
+double saturation_level(const imaging::ImageMeta& meta, const SensorSettings& sensor) {
+  if (std::isfinite(sensor.saturation_dn)) return sensor.saturation_dn;
+  const double s = meta.saturation_dn();
+  return std::isfinite(s) ? sensor.saturation_fraction * s : std::numeric_limits<double>::infinity();
+}
+
+imaging::Image read_rows(const fs::path& file, const imaging::RawDecode& raw, int row_begin = 0,
+                         int row_end = -1) {
+  imaging::ReadOptions ro;
+  ro.raw = raw;
+  ro.row_begin = row_begin;
+  ro.row_end = row_end;
+  return imaging::read_image(file, ro);
+}
+
+// Fraction of the pixels of columns [c0, c1) with a channel at or above `level`.
+double saturated_fraction(const imaging::Image& im, int c0, int c1, double level) {
+  if (!std::isfinite(level)) return 0.0;
+  std::size_t n = 0, sat = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = c0; x < c1; ++x) {
+      bool s = false;
+      for (int c = 0; c < im.channels; ++c) s = s || im.at(x, y, c) >= level;
+      sat += s ? 1 : 0;
+      ++n;
+    }
+  return n ? static_cast<double>(sat) / static_cast<double>(n) : 0.0;
+}
+
+// Per column: the channel mean over rows `b` (source rows) of `im`, and whether any of its
+// pixels is saturated.
+struct StripProfile {
+  std::vector<float> mean;
+  std::vector<std::uint8_t> saturated;
+};
+StripProfile strip_profile(const imaging::Image& im, const RowBand& b, double level) {
+  StripProfile p;
+  p.mean.assign(static_cast<std::size_t>(im.width), 0.0f);
+  p.saturated.assign(static_cast<std::size_t>(im.width), 0);
+  for (int y = b.begin; y < b.end; ++y) {
+    const int iy = y - im.meta.row_offset;
+    for (int x = 0; x < im.width; ++x)
+      for (int c = 0; c < im.channels; ++c) {
+        const float v = im.at(x, iy, c);
+        p.mean[static_cast<std::size_t>(x)] += v;
+        if (v >= level) p.saturated[static_cast<std::size_t>(x)] = 1;
+      }
+  }
+  const float n = static_cast<float>(b.count() * im.channels);
+  for (auto& v : p.mean) v /= n;
+  return p;
+}
+
+// Relative RMS residual of a profile from s · E (E = cos θ_i/|PL|² of the band's centre row,
+// s by least squares) over the usable columns where the profile is lit and unsaturated in both
+// strips (`ok`).
+double diffuse_white_residual(const StripProfile& p, const std::vector<double>& irradiance,
+                              const std::vector<std::uint8_t>& ok, int* count) {
+  double pe = 0.0, ee = 0.0, sum = 0.0;
+  int n = 0;
+  for (std::size_t c = 0; c < p.mean.size(); ++c) {
+    if (!ok[c] || !(irradiance[c] > 0.0)) continue;
+    pe += p.mean[c] * irradiance[c];
+    ee += irradiance[c] * irradiance[c];
+    sum += p.mean[c];
+    ++n;
+  }
+  *count = n;
+  if (n < 3 || !(ee > 0.0) || !(sum > 0.0)) return std::numeric_limits<double>::infinity();
+  const double s = pe / ee;
+  double rr = 0.0;
+  for (std::size_t c = 0; c < p.mean.size(); ++c) {
+    if (!ok[c] || !(irradiance[c] > 0.0)) continue;
+    const double r = p.mean[c] - s * irradiance[c];
+    rr += r * r;
+  }
+  return std::sqrt(rr / n) / (sum / n);
+}
+
+std::vector<double> light_irradiance(const geometry::Setup& setup, std::size_t light_index, double row) {
+  const geometry::RowGeometry g = geometry::row_geometry(setup, row);
+  std::vector<double> e(g.size(), 0.0);
+  for (std::size_t k = 0; k < g.size(); ++k)
+    if (g.hit[k]) e[k] = g.light[light_index].irradiance_rel[k];
+  return e;
+}
+
+double centre_of(const RowBand& b) { return 0.5 * (b.begin + b.end - 1); }
+
+// The reference factor option: a number, or a spectrum file (resolved).
+struct ReferenceFactor {
+  double value = 1.0;
+  fs::path file;
+  bool given = false;
+};
+ReferenceFactor parse_reference_factor(const std::string& text) {
+  ReferenceFactor f;
+  if (text.empty()) return f;
+  f.given = true;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end && *end == '\0' && end != text.c_str()) {
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw InputError("--reference-factor", 0, "",
+                       "must be a positive number or a spectrum CSV, not " + text);
+    if (v > 1.5)
+      throw InputError("--reference-factor", 0, "",
+                       text + " is not a radiance factor (a fraction, at most about 1): did you mean " +
+                           format_number(v / 100.0) + "?");
+    f.value = v;
+    return f;
+  }
+  if (!fs::is_regular_file(text))
+    throw InputError("--reference-factor", 0, "",
+                     "'" + text + "' is neither a number nor an existing spectrum CSV");
+  f.file = text;
+  return f;
+}
+
+// The longest run of set entries of `ok` inside [first, end); {0, 0} when none.
+std::pair<int, int> longest_run(const std::vector<std::uint8_t>& ok, int first, int end) {
+  int best_b = 0, best_e = 0, b = -1;
+  for (int c = first; c <= end; ++c) {
+    const bool on = c < end && ok[static_cast<std::size_t>(c)];
+    if (on && b < 0) b = c;
+    if (!on && b >= 0) {
+      if (c - b > best_e - best_b) best_b = b, best_e = c;
+      b = -1;
+    }
+  }
+  return {best_b, best_e};
+}
+
+}  // namespace
+
+EdgeColumns simple_edge_columns(const geometry::Setup& setup, const std::string& light_id, double row,
+                                const std::vector<float>& profile) {
+  EdgeColumns e;
+  std::size_t li = 0;
+  while (li < setup.lights.size() && setup.lights[li].id != light_id) ++li;
+  if (li == setup.lights.size() || profile.empty()) return e;
+  const geometry::RowGeometry g = geometry::row_geometry(setup, row);
+  const int w = static_cast<int>(g.size());
+  int h0 = -1, h1 = -1;
+  for (int k = 0; k < w; ++k)
+    if (g.hit[static_cast<std::size_t>(k)]) {
+      if (h0 < 0) h0 = k;
+      h1 = k;
+    }
+  if (h0 < 0) return e;
+  const auto& irr = g.light[li].irradiance_rel;
+  auto lit = [&](int k) {
+    return k >= 0 && k < w && g.hit[static_cast<std::size_t>(k)] && irr[static_cast<std::size_t>(k)] > 0.0;
+  };
+  // The lit side: the silhouette column with light on it (the brighter edge when both are lit).
+  const bool right_lit =
+      lit(h1) && (!lit(h0) || irr[static_cast<std::size_t>(h1)] >= irr[static_cast<std::size_t>(h0)]);
+  const bool any_lit = lit(h0) || lit(h1);
+  const int dir = right_lit ? -1 : 1;  // from the lit silhouette into the cylinder
+  const int edge = right_lit ? h1 : h0;
+  double peak = 0.0;
+  for (int k = h0; k <= h1; ++k)
+    peak = std::max(peak, static_cast<double>(profile[static_cast<std::size_t>(k)]));
+  if (!(peak > 0.0)) return e;
+  if (any_lit) {
+    e.silhouette_predicted = edge - dir * 0.5;
+    // Measured: coming from outside the cylinder, the half-height crossing of the step up to
+    // the level 3 columns inside the first bright column.
+    const int start = edge - dir * 8;
+    for (int k = std::clamp(start, 0, w - 1); k >= 0 && k < w; k += dir) {
+      if (profile[static_cast<std::size_t>(k)] < 0.05 * peak) continue;
+      const int inner = std::clamp(k + 3 * dir, 0, w - 1);
+      const double level = 0.5 * profile[static_cast<std::size_t>(inner)];
+      const int prev = k - dir;
+      if (prev < 0 || prev >= w) break;
+      const double a = profile[static_cast<std::size_t>(prev)], b = profile[static_cast<std::size_t>(k)];
+      if (b > a && level > a)
+        e.silhouette_measured = prev + dir * std::clamp((level - a) / (b - a), 0.0, 1.0);
+      break;
+    }
+  }
+  // The terminator: between a lit column and an unlit one inside the cylinder's picture.
+  for (int k = h0; k < h1; ++k)
+    if (lit(k) != lit(k + 1)) {
+      e.terminator_predicted = k + 0.5;
+      // Measured: a line through the ramp's columns between 3 % and 25 % of the peak on the lit
+      // side nearest the terminator, in θ_S (where cos θ_i is nearly linear), extrapolated to
+      // zero and mapped back to a column.
+      const int into_lit = lit(k) ? -1 : 1;
+      const int first_lit = lit(k) ? k : k + 1;
+      double sx = 0, sy = 0, sxx = 0, sxy = 0;
+      int n = 0;
+      for (int j = first_lit + into_lit * 12, steps = 0; steps < 400 && j >= h0 && j <= h1;
+           j += into_lit, ++steps) {
+        const double v = profile[static_cast<std::size_t>(j)];
+        if (v > 0.25 * peak) break;
+        if (v < 0.03 * peak) continue;
+        const double t = g.theta_s_rad[static_cast<std::size_t>(j)];
+        sx += t, sy += v, sxx += t * t, sxy += t * v, ++n;
+      }
+      if (n >= 3) {
+        const double den = n * sxx - sx * sx;
+        const double slope = (n * sxy - sx * sy) / den;
+        const double icpt = (sy - slope * sx) / n;
+        const double theta0 = slope != 0.0 ? -icpt / slope : std::numeric_limits<double>::quiet_NaN();
+        // θ_S increases with the column across the cylinder's picture.
+        for (int j = h0; j < h1 && std::isfinite(theta0); ++j) {
+          const double t0 = g.theta_s_rad[static_cast<std::size_t>(j)],
+                       t1 = g.theta_s_rad[static_cast<std::size_t>(j + 1)];
+          if ((theta0 - t0) * (theta0 - t1) <= 0.0 && t1 != t0) {
+            e.terminator_measured = j + (theta0 - t0) / (t1 - t0);
+            break;
+          }
+        }
+      }
+      break;
+    }
+  return e;
+}
+
+nlohmann::json CaptureInitResult::summary() const {
+  nlohmann::json lights_j = nlohmann::json::array();
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  for (const auto& l : lights) {
+    lights_j.push_back({{"id", l.id},
+                        {"image", l.image.string()},
+                        {"exposure_s", l.exposure_s},
+                        {"bands",
+                         [&] {
+                           nlohmann::json b = nlohmann::json::array();
+                           for (const auto& r : l.bands.bands) b.push_back({r.begin, r.end});
+                           return b;
+                         }()},
+                        {"residual_above", num(l.residual_above)},
+                        {"residual_below", num(l.residual_below)},
+                        {"good_columns", l.good_columns},
+                        {"silhouette_predicted_px", num(l.edges.silhouette_predicted)},
+                        {"silhouette_measured_px", num(l.edges.silhouette_measured)},
+                        {"terminator_predicted_px", num(l.edges.terminator_predicted)},
+                        {"terminator_measured_px", num(l.edges.terminator_measured)}});
+  }
+  return {{"sample_rows", {sample_rows.begin, sample_rows.end}},
+          {"reference_rows", {reference_rows.begin, reference_rows.end}},
+          {"columns", {column_begin, column_end}},
+          {"reference", reference_below ? "below" : "above"},
+          {"reference_decided_by", reference_decided_by},
+          {"usable_region", {usable_first, usable_end}},
+          {"lights", lights_j},
+          {"warnings", warnings}};
+}
+
+CaptureInitResult capture_init(const CaptureInitOptions& o) {
+  const geometry::Setup setup = geometry::load_setup(o.setup);
+  const ReferenceFactor factor = parse_reference_factor(o.reference_factor);
+  CaptureInitResult r;
+  r.scan = scan_capture(o.scan, setup);
+
+  const double centre_row = setup.camera.principal_y_px;
+  const geometry::RowGeometry centre = geometry::row_geometry(setup, centre_row);
+  const geometry::UsableRegion usable = geometry::usable_region(centre);
+  if (usable.empty())
+    throw InputError(
+        o.setup.string(), 0, "",
+        "the setup has no usable region on the optical centre's row (no column is seen and lit by every "
+        "light): check the setup's lights");
+  r.usable_first = centre.column[static_cast<std::size_t>(usable.first)];
+  r.usable_end = centre.column[static_cast<std::size_t>(usable.last)] + 1;
+  const int width = setup.camera.width_px;
+  for (std::size_t k = 0; k < centre.size(); ++k)
+    if (centre.hit[k]) {
+      if (r.cylinder_end == 0) r.cylinder_first = centre.column[k];
+      r.cylinder_end = centre.column[k] + 1;
+    }
+
+  // 1. Per light, the best-exposed image and its bands.
+  for (std::size_t li = 0; li < r.scan.lights.size(); ++li) {
+    const ScannedLight& sl = r.scan.lights[li];
+    LightDetection d;
+    d.id = sl.id;
+    double best_fraction = 2.0;
+    for (auto it = sl.images.rbegin(); it != sl.images.rend(); ++it) {
+      imaging::Image im = read_rows(it->file, o.scan.raw);
+      const double f =
+          saturated_fraction(im, r.usable_first, r.usable_end, saturation_level(im.meta, o.sensor));
+      if (f < best_fraction) {
+        best_fraction = f;
+        d.picture = std::move(im);
+        d.image = it->file;
+        d.exposure_s = it->exposure_s;
+      }
+      if (f <= o.max_saturated_fraction) break;
+    }
+    d.saturated_fraction = best_fraction;
+    d.bands = detect_bands(d.picture, r.usable_first, r.usable_end, o.strips);
+    std::tie(d.above, d.below) = bands_nearest(d.bands, centre_row, d.image.string());
+    r.lights.push_back(std::move(d));
+  }
+
+  // 2. The bands common to every light.
+  RowBand above = r.lights[0].above, below = r.lights[0].below;
+  for (const auto& d : r.lights) {
+    const RowBand a = band_intersection(above, d.above), b = band_intersection(below, d.below);
+    if (a.count() < o.strips.min_band_rows || b.count() < o.strips.min_band_rows)
+      throw InputError(d.image.string(), 0, "",
+                       "the strips found here (rows " + rows_text(d.above) + " and " + rows_text(d.below) +
+                           ") do not overlap those of " + r.lights[0].image.string() + " (rows " +
+                           rows_text(r.lights[0].above) + " and " + rows_text(r.lights[0].below) +
+                           "): did the cylinder or the camera move between the lights?");
+    above = a, below = b;
+  }
+  const RowBand above_rows = strip_rows(above, centre_row, o.strips, r.lights[0].image.string());
+  const RowBand below_rows = strip_rows(below, centre_row, o.strips, r.lights[0].image.string());
+
+  // 3. Per light and exposure: the columns where both strips are lit and unsaturated; the
+  // strips' profiles in the best image against a diffuse white's.
+  std::vector<std::uint8_t> good_all(static_cast<std::size_t>(width), 1);
+  const int band_begin = std::min(above_rows.begin, below_rows.begin);
+  const int band_end = std::max(above_rows.end, below_rows.end);
+  double brightest = 0.0;
+  bool unknown_saturation = false;
+  for (std::size_t li = 0; li < r.lights.size(); ++li) {
+    LightDetection& d = r.lights[li];
+    const ScannedLight& sl = r.scan.lights[li];
+    std::vector<std::uint8_t> good(static_cast<std::size_t>(width), 0);
+    for (const auto& im_info : sl.images) {
+      const imaging::Image band = read_rows(im_info.file, o.scan.raw, band_begin, band_end);
+      const double level = saturation_level(band.meta, o.sensor);
+      unknown_saturation = unknown_saturation || !std::isfinite(level);
+      for (float v : band.data) brightest = std::max(brightest, static_cast<double>(v));
+      const StripProfile a = strip_profile(band, above_rows, level),
+                         b = strip_profile(band, below_rows, level);
+      for (int c = 0; c < width; ++c) {
+        const auto k = static_cast<std::size_t>(c);
+        if (!a.saturated[k] && !b.saturated[k] && a.mean[k] > o.sensor.underexposed_dn &&
+            b.mean[k] > o.sensor.underexposed_dn)
+          good[k] = 1;
+      }
+    }
+    for (int c = 0; c < width; ++c) {
+      const auto k = static_cast<std::size_t>(c);
+      good_all[k] = good_all[k] && good[k] && c >= r.usable_first && c < r.usable_end;
+      d.good_columns += good[k] && c >= r.usable_first && c < r.usable_end ? 1 : 0;
+    }
+    const double level = saturation_level(d.picture.meta, o.sensor);
+    const StripProfile a = strip_profile(d.picture, above_rows, level),
+                       b = strip_profile(d.picture, below_rows, level);
+    std::vector<std::uint8_t> ok(static_cast<std::size_t>(width), 0);
+    for (int c = r.usable_first; c < r.usable_end; ++c) {
+      const auto k = static_cast<std::size_t>(c);
+      ok[k] = !a.saturated[k] && !b.saturated[k] && a.mean[k] > o.sensor.underexposed_dn &&
+              b.mean[k] > o.sensor.underexposed_dn;
+    }
+    int n_above = 0, n_below = 0;
+    d.residual_above =
+        diffuse_white_residual(a, light_irradiance(setup, li, centre_of(above_rows)), ok, &n_above);
+    d.residual_below =
+        diffuse_white_residual(b, light_irradiance(setup, li, centre_of(below_rows)), ok, &n_below);
+    d.profile_columns = std::min(n_above, n_below);
+  }
+
+  // 4. Which strip is the reference.
+  double rms_above = 0.0, rms_below = 0.0;
+  for (const auto& d : r.lights) {
+    rms_above += d.residual_above * d.residual_above;
+    rms_below += d.residual_below * d.residual_below;
+  }
+  rms_above = std::sqrt(rms_above / r.lights.size());
+  rms_below = std::sqrt(rms_below / r.lights.size());
+  if (o.reference == ReferenceSide::kAuto) {
+    const bool below_better = rms_below <= rms_above;
+    const double best = below_better ? rms_below : rms_above, other = below_better ? rms_above : rms_below;
+    if (!(best < o.reference_residual_ratio * other))
+      throw InputError(
+          r.lights[0].image.string(), 0, "",
+          "cannot tell the reference white from the sample: the strips' column profiles differ from a "
+          "diffuse white's by " +
+              fmt(100.0 * rms_above) + " % (rows " + rows_text(above_rows) + ") and " +
+              fmt(100.0 * rms_below) + " % (rows " + rows_text(below_rows) +
+              "); say which is the reference with --reference above|below");
+    r.reference_below = below_better;
+    r.reference_decided_by = "profile";
+  } else {
+    r.reference_below = o.reference == ReferenceSide::kBelow;
+    r.reference_decided_by = "--reference";
+  }
+  r.sample_band = r.reference_below ? above : below;
+  r.reference_band = r.reference_below ? below : above;
+  r.sample_rows = r.reference_below ? above_rows : below_rows;
+  r.reference_rows = r.reference_below ? below_rows : above_rows;
+  const double ref_rms = r.reference_below ? rms_below : rms_above;
+  if (ref_rms > 0.05)
+    r.warnings.push_back("the reference strip's column profile differs from a diffuse white's by " +
+                         fmt(100.0 * ref_rms) +
+                         " % (RMS): is the setup right, and the reference a matt white?");
+
+  // 5. The columns.
+  const auto [cb, ce] = longest_run(good_all, r.usable_first, r.usable_end);
+  if (ce - cb < 1)
+    throw InputError(r.lights[0].image.string(), 0, "",
+                     "no column of the setup's usable region [" + std::to_string(r.usable_first) + ", " +
+                         std::to_string(r.usable_end) +
+                         ") has both strips lit and unsaturated in at least one exposure of every light");
+  r.column_begin = cb;
+  r.column_end = ce;
+  if (ce - cb < (r.usable_end - r.usable_first) / 2)
+    r.warnings.push_back(
+        "only " + std::to_string(ce - cb) + " of the usable region's " +
+        std::to_string(r.usable_end - r.usable_first) +
+        " columns have both strips lit and unsaturated in every light: add shorter exposures?");
+
+  // 6. Edges, by the simple measurement, on the reference strip of each light's best image.
+  for (auto& d : r.lights) {
+    const StripProfile p =
+        strip_profile(d.picture, r.reference_rows, std::numeric_limits<double>::infinity());
+    d.reference_profile = p.mean;
+    d.edges = simple_edge_columns(setup, d.id, centre_of(r.reference_rows), d.reference_profile);
+  }
+
+  // 7. The manifest.
+  ManifestDraft m;
+  m.setup = o.setup;
+  m.sample_rows = r.sample_rows;
+  m.reference_rows = r.reference_rows;
+  m.column_begin = r.column_begin;
+  m.column_end = r.column_end;
+  if (!factor.file.empty()) {
+    m.camera = "generic";
+    m.camera_note = "a spectral camera is needed for the reference's spectrum: give your camera's SSF CSV";
+    m.radiance_factor_file = factor.file;
+  } else {
+    m.radiance_factor = factor.value;
+    if (!factor.given) {
+      m.radiance_factor_note = "not given (--reference-factor): replace with the white's calibrated value";
+      r.warnings.push_back("no --reference-factor: the reference white's radiance factor is taken as 1");
+    }
+  }
+  if (unknown_saturation) {
+    m.saturation_dn = 2.0 * brightest;
+    m.saturation_note =
+        "the files state no saturation level: twice the brightest strip pixel; lower it if they "
+        "were made from clipped data";
+  }
+  if (!r.scan.exposures_without_dark.empty()) {
+    std::string list;
+    for (double e : r.scan.exposures_without_dark)
+      list += (list.empty() ? "" : ", ") + format_number(e) + " s";
+    r.warnings.push_back("no dark frame of exposure " + list + ": those images have dark = []");
+  }
+  for (const auto& sl : r.scan.lights) {
+    ManifestLightEntry le;
+    le.id = sl.id;
+    for (const auto& im : sl.images) le.images.push_back({im.file, im.exposure_s, im.dark});
+    m.lights.push_back(std::move(le));
+  }
+
+  // The comment block: what was found, and how well.
+  auto& c = m.comment;
+  c.push_back(
+      "photogonio capture manifest, written by `photogonio capture init` (docs/measure.md); edit freely.");
+  c.push_back("");
+  c.push_back("What was detected:");
+  c.push_back("  images: " + std::to_string(r.scan.lights.size()) + " lights, grouped by " +
+              (r.scan.grouping == "name" ? std::string("the light id in each file name") : r.scan.grouping) +
+              "; " + std::to_string(r.scan.darks.size()) + " dark frame(s), matched by exposure time");
+  {
+    const auto& h = r.scan.lights[0].images[0].header;
+    std::string levels = "black level " + format_number(h.meta.black_level_dn) + " DN, white level " +
+                         (std::isfinite(h.meta.white_level_dn) ? format_number(h.meta.white_level_dn) + " DN"
+                                                               : std::string("not stated"));
+    if (std::isfinite(h.meta.iso)) levels += ", ISO " + format_number(h.meta.iso);
+    c.push_back("  from the files: " + levels + " (" + r.scan.lights[0].images[0].file.filename().string() +
+                ")");
+  }
+  c.push_back("  strips: sample rows " + rows_text(r.sample_rows) + " in the uniform band " +
+              rows_text(r.sample_band) + ", reference rows " + rows_text(r.reference_rows) + " in " +
+              rows_text(r.reference_band) + " (the two bands nearest the optical centre's row " +
+              fmt(centre_row, 6) + ")");
+  c.push_back("  reference: the strip " + std::string(r.reference_below ? "below" : "above") +
+              (r.reference_decided_by == "profile" ? ", whose column profile is a diffuse white's"
+                                                   : ", as --reference says") +
+              "; profile residual from s * cos(theta_i)/|PL|^2: " + fmt(100.0 * ref_rms) +
+              " % RMS (the sample's: " + fmt(100.0 * (r.reference_below ? rms_above : rms_below)) + " %)");
+  c.push_back("  columns: [" + std::to_string(r.column_begin) + ", " + std::to_string(r.column_end) +
+              ") of the setup's usable region [" + std::to_string(r.usable_first) + ", " +
+              std::to_string(r.usable_end) +
+              "), where both strips are lit and unsaturated in an exposure of every light");
+  c.push_back("  per light (best-exposed image; its bands; edge threshold; profile residual above / below):");
+  for (const auto& d : r.lights) {
+    std::string bands;
+    for (const auto& b : d.bands.bands) bands += (bands.empty() ? "" : " ") + rows_text(b);
+    c.push_back("    " + d.id + ": " + d.image.filename().string() + " (" + format_number(d.exposure_s) +
+                " s, " + fmt(100.0 * d.saturated_fraction, 2) + " % saturated); bands " + bands +
+                "; threshold " + fmt(d.bands.edge_threshold, 2) + "; " + fmt(100.0 * d.residual_above) +
+                " % / " + fmt(100.0 * d.residual_below) + " %; " + std::to_string(d.good_columns) +
+                " good columns");
+  }
+  // The geometry check's figures (the silhouette and terminator against the setup, in degrees of
+  // θ_S) take this section's place when the geometry check runs; until then the simple edge
+  // measurement of the preview is reported here.
+  c.push_back("  edges (simple measurement on the reference strip; columns, measured - predicted):");
+  for (const auto& d : r.lights) {
+    auto diff = [](double m, double p) {
+      return std::isfinite(m) && std::isfinite(p) ? fmt(m - p, 2) + " px" : std::string("not seen");
+    };
+    c.push_back("    " + d.id + ": lit silhouette " +
+                diff(d.edges.silhouette_measured, d.edges.silhouette_predicted) + ", terminator " +
+                diff(d.edges.terminator_measured, d.edges.terminator_predicted));
+  }
+  if (!r.warnings.empty()) {
+    c.push_back("");
+    c.push_back("Warnings:");
+    for (const auto& w : r.warnings) c.push_back("  " + w);
+  }
+  r.manifest_text = manifest_text(m, o.manifest.parent_path());
+  // What is written must load as any manifest does.
+  (void)parse_manifest(r.manifest_text, o.manifest);
+  return r;
+}
+
+}  // namespace photogonio::measure

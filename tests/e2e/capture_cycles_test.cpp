@@ -1,0 +1,132 @@
+// `photogonio capture init` and `extract` on a capture rendered by an independent renderer:
+// Blender's Cycles (tests/e2e/cycles_capture.py builds the scene from the setup). The strips it
+// finds lie in the rendered sample and white bands, and the radiance factor extracted from its
+// manifest is the closed form of the BSDF Cycles rendered, computed here. Skipped, with a
+// message, where `blender` is absent. Cost: two 400 × 32 renders at 16 samples per pixel
+// (about 5 s of CPU with Blender's start-up).
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "photogonio/core/csv.h"
+#include "support/test_support.h"
+
+namespace photogonio::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool have_blender() { return std::system("command -v blender >/dev/null 2>&1") == 0; }
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The sample's BSDF as Cycles evaluates it: a Diffuse BSDF (roughness 0: Lambert, kd/π) plus a
+// Glossy BSDF with GGX: D of Trowbridge–Reitz [Walter2007, Eq 33] with α = roughness², Smith's
+// separable G1(l) G1(v) [Walter2007, Eq 34], no Fresnel, times its colour.
+struct CyclesSample {
+  double diffuse[3] = {0.05, 0.1, 0.2};
+  double glossy[3] = {0.9, 0.7, 0.4};
+  double roughness = 0.4;
+
+  // β = π f_r for directions l, v in the local frame (z the normal), channel c.
+  double beta(const double l[3], const double v[3], int c) const {
+    const double a = roughness * roughness, a2 = a * a;
+    double h[3] = {l[0] + v[0], l[1] + v[1], l[2] + v[2]};
+    const double n = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+    const double cos_h = h[2] / n, cos_i = l[2], cos_o = v[2];
+    const double t = cos_h * cos_h * (a2 - 1.0) + 1.0;
+    const double d = a2 / (kPi * t * t);
+    auto g1 = [&](double cos_w) {
+      return 2.0 * cos_w / (cos_w + std::sqrt(a2 + (1.0 - a2) * cos_w * cos_w));
+    };
+    const double specular = glossy[c] * d * g1(cos_i) * g1(cos_o) / (4.0 * cos_i * cos_o);
+    return kPi * (diffuse[c] / kPi + specular);
+  }
+};
+
+TEST(CaptureCycles, StripsAndBetaOfACyclesCaptureMatchTheClosedForm) {
+  if (!have_blender()) GTEST_SKIP() << "blender is not installed: the Cycles capture test is skipped";
+  const fs::path dir = temp_dir("capture_cycles");
+  fs::create_directories(dir / "photos");
+  // A small camera: 400 × 32 px, f 1800 px, the principal point off the centre, a small yaw.
+  write_text(
+      dir / "setup.toml",
+      "[cylinder]\nradius_mm = 56.0\n\n[camera]\ndistance_mm = 630.0\nfocal_px = 1800.0\nwidth_px = 400\n"
+      "height_px = 32\nprincipal_x_px = 203.5\nprincipal_y_px = 15.5\nyaw_deg = 0.3\n\n"
+      "[[light]]\nid = \"L-20\"\ntheta_deg = -20.0\ndistance_mm = 1922.0\n\n"
+      "[[light]]\nid = \"L-35\"\ntheta_deg = -35.0\ndistance_mm = 1922.0\n");
+  const CyclesSample s;
+  const nlohmann::json scene{
+      {"setup",
+       {{"cylinder", {{"radius_mm", 56.0}}},
+        {"camera",
+         {{"distance_mm", 630.0},
+          {"focal_px", 1800.0},
+          {"width_px", 400},
+          {"height_px", 32},
+          {"principal_x_px", 203.5},
+          {"principal_y_px", 15.5},
+          {"yaw_deg", 0.3}}},
+        {"lights",
+         {{{"id", "L-20"}, {"theta_deg", -20.0}, {"distance_mm", 1922.0}},
+          {{"id", "L-35"}, {"theta_deg", -35.0}, {"distance_mm", 1922.0}}}}}},
+      {"sample",
+       {{"diffuse_colour", {s.diffuse[0], s.diffuse[1], s.diffuse[2]}},
+        {"glossy_colour", {s.glossy[0], s.glossy[1], s.glossy[2]}},
+        {"roughness", s.roughness}}},
+      {"white_colour", {0.9, 0.9, 0.9}},
+      {"light_power_w", 5e5},  // the white's radiance ≈ 3000 (EXR units): far above underexposed_dn
+      {"spp", 16},
+      {"segments", 4096},
+      {"half_height_mm", 20.0},
+      {"threads", 2}};
+  write_text(dir / "scene.json", scene.dump(2));
+  const fs::path script = fs::path(PHOTOGONIO_SOURCE_DIR) / "tests" / "e2e" / "cycles_capture.py";
+  const std::string cmd = "blender -b --factory-startup -P " + q(script) + " -- " + q(dir / "scene.json") +
+                          " " + q(dir / "photos") + " > " + q(dir / "blender.log") + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read_text(dir / "blender.log");
+  // An EXR records no exposure time: the grouping CSV gives it.
+  write_text(dir / "lights.csv",
+             "file,light_id,exposure_s\nphotos/L-20.exr,L-20,1\nphotos/L-35.exr,L-35,1\n");
+
+  auto r =
+      run_cli("capture init " + q(dir / "photos") + " --setup " + q(dir / "setup.toml") + " --lights-from " +
+              q(dir / "lights.csv") + " --reference-factor 0.9 --json --out " + q(dir / "manifest.toml"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  // The plane y = 0 between the bands projects onto the row c_y = 15.5: the sample's rows are
+  // 0–15, the white's 16–31.
+  EXPECT_GE(j["sample_rows"][0].get<int>(), 0);
+  EXPECT_LE(j["sample_rows"][1].get<int>(), 16);
+  EXPECT_GE(j["reference_rows"][0].get<int>(), 16);
+  EXPECT_LE(j["reference_rows"][1].get<int>(), 32);
+  EXPECT_EQ(j["reference"], "below");
+
+  r = run_cli("extract " + q(dir / "manifest.toml") + " --quiet --out " + q(dir / "samples.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const CsvTable t = read_csv(dir / "samples.csv");
+  int compared = 0;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < t.row_count(); ++i) {
+    if (!t.text(i, t.column_index("flags")).empty()) continue;
+    const double l[3] = {t.number(i, "lx"), t.number(i, "ly"), t.number(i, "lz")};
+    const double v[3] = {t.number(i, "vx"), t.number(i, "vy"), t.number(i, "vz")};
+    const char* names[3] = {"beta_r", "beta_g", "beta_b"};
+    for (int c = 0; c < 3; ++c) {
+      const double expected = s.beta(l, v, c);
+      worst = std::max(worst, std::abs(t.number(i, names[c]) / expected - 1.0));
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 200);
+  EXPECT_LT(worst, 1.0) << worst;
+}
+
+}  // namespace
+}  // namespace photogonio::test
