@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,9 +23,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool have_blender() { return std::system("command -v blender >/dev/null 2>&1") == 0; }
+bool cycles_available() { return std::system("command -v blender >/dev/null 2>&1") == 0; }
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kCyclesPi = 3.14159265358979323846;
+
+struct StripRows {
+  int begin = 0, end = 0;  // [begin, end)
+};
 
 // The sample's BSDF as Cycles evaluates it: a Diffuse BSDF (roughness 0: Lambert, kd/π) plus a
 // Glossy BSDF with GGX: D of Trowbridge–Reitz [Walter2007, Eq 33] with α = roughness², Smith's
@@ -41,24 +46,24 @@ struct CyclesSample {
     const double n = std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
     const double cos_h = h[2] / n, cos_i = l[2], cos_o = v[2];
     const double t = cos_h * cos_h * (a2 - 1.0) + 1.0;
-    const double d = a2 / (kPi * t * t);
+    const double d = a2 / (kCyclesPi * t * t);
     auto g1 = [&](double cos_w) {
       return 2.0 * cos_w / (cos_w + std::sqrt(a2 + (1.0 - a2) * cos_w * cos_w));
     };
     const double specular = glossy[c] * d * g1(cos_i) * g1(cos_o) / (4.0 * cos_i * cos_o);
-    return kPi * (diffuse[c] / kPi + specular);
+    return kCyclesPi * (diffuse[c] / kCyclesPi + specular);
   }
 };
 
 TEST(CaptureCycles, StripsAndBetaOfACyclesCaptureMatchTheClosedForm) {
-  if (!have_blender()) GTEST_SKIP() << "blender is not installed: the Cycles capture test is skipped";
+  if (!cycles_available()) GTEST_SKIP() << "blender is not installed: the Cycles capture test is skipped";
   const fs::path dir = temp_dir("capture_cycles");
   fs::create_directories(dir / "photos");
   // A small camera: 400 × 32 px, f 1800 px, the principal point off the centre, a small yaw.
   write_text(
       dir / "setup.toml",
       "[cylinder]\nradius_mm = 56.0\n\n[camera]\ndistance_mm = 630.0\nfocal_px = 1800.0\nwidth_px = 400\n"
-      "height_px = 32\nprincipal_x_px = 203.5\nprincipal_y_px = 15.5\nyaw_deg = 0.3\n\n"
+      "height_px = 32\nprincipal_px = [203.5, 15.5]\nyaw_deg = 0.3\n\n"
       "[[light]]\nid = \"L-20\"\ntheta_deg = -20.0\ndistance_mm = 1922.0\n\n"
       "[[light]]\nid = \"L-35\"\ntheta_deg = -35.0\ndistance_mm = 1922.0\n");
   const CyclesSample s;
@@ -110,22 +115,91 @@ TEST(CaptureCycles, StripsAndBetaOfACyclesCaptureMatchTheClosedForm) {
 
   r = run_cli("extract " + q(dir / "manifest.toml") + " --quiet --out " + q(dir / "samples.csv"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
+
+  // The renderer's noise, from the pictures: per column and channel, the scatter of each strip's
+  // rows about their mean gives the standard error of the strip's mean (the rows of a strip see
+  // nearly the same directions, so the scatter is the sampling noise, plus a little of the
+  // directions' change from row to row: an over-estimate), and so of β's relative error.
+  const StripRows sample{j["sample_rows"][0].get<int>(), j["sample_rows"][1].get<int>()};
+  const StripRows reference{j["reference_rows"][0].get<int>(), j["reference_rows"][1].get<int>()};
+  std::map<std::string, cv::Mat> pictures;
+  for (const std::string id : {"L-20", "L-35"}) {
+    pictures[id] = cv::imread((dir / "photos" / (id + ".exr")).string(), cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(pictures[id].type(), CV_32FC3) << id;
+  }
+  auto relative_noise = [&](const std::string& id, int column, int bgr) {
+    double sum = 0.0;
+    for (const StripRows& b : {sample, reference}) {
+      double m = 0.0, m2 = 0.0;
+      for (int y = b.begin; y < b.end; ++y) {
+        const double v = pictures[id].at<cv::Vec3f>(y, column)[bgr];
+        m += v;
+        m2 += v * v;
+      }
+      const int n = b.end - b.begin;
+      m /= n;
+      const double var = std::max(0.0, (m2 / n - m * m) * n / (n - 1));
+      sum += var / n / (m * m);
+    }
+    return std::sqrt(sum);
+  };
+
   const CsvTable t = read_csv(dir / "samples.csv");
-  int compared = 0;
-  double worst = 0.0;
+  // The closed form's sample radiance β · cos θ_i and the white's cos θ_i per (light, column): a
+  // Cycles pixel is the box average over its footprint where extract evaluates the pixel's
+  // centre, which differs by the second-order term g''/24 of each (per unit column).
+  struct Expected {
+    double beta[3], sample_radiance[3], white_radiance;
+  };
+  std::map<std::pair<std::string, int>, Expected> expected;
   for (std::size_t i = 0; i < t.row_count(); ++i) {
-    if (!t.text(i, t.column_index("flags")).empty()) continue;
     const double l[3] = {t.number(i, "lx"), t.number(i, "ly"), t.number(i, "lz")};
     const double v[3] = {t.number(i, "vx"), t.number(i, "vy"), t.number(i, "vz")};
+    Expected e{};
+    for (int c = 0; c < 3; ++c) {
+      e.beta[c] = s.beta(l, v, c);
+      e.sample_radiance[c] = e.beta[c] * l[2];
+    }
+    e.white_radiance = l[2];
+    expected[{t.text(i, t.column_index("light_id")), static_cast<int>(t.number(i, "column"))}] = e;
+  }
+  int compared = 0;
+  for (std::size_t i = 0; i < t.row_count(); ++i) {
+    if (!t.text(i, t.column_index("flags")).empty()) continue;
+    const std::string id = t.text(i, t.column_index("light_id"));
+    const int column = static_cast<int>(t.number(i, "column"));
+    const auto here = expected.find({id, column}), left = expected.find({id, column - 1}),
+               right = expected.find({id, column + 1});
+    if (left == expected.end() || right == expected.end()) continue;  // an end of the table
     const char* names[3] = {"beta_r", "beta_g", "beta_b"};
     for (int c = 0; c < 3; ++c) {
-      const double expected = s.beta(l, v, c);
-      worst = std::max(worst, std::abs(t.number(i, names[c]) / expected - 1.0));
+      const double relative_error = t.number(i, names[c]) / here->second.beta[c] - 1.0;
+      // The renderer's noise: 5 standard errors, pooled over the 17 columns about this one within
+      // the columns written (a standard deviation from a strip's few rows alone is uncertain by
+      // a quarter).
+      double pooled = 0.0;
+      int n = 0;
+      for (int k = column - 8; k <= column + 8; ++k) {
+        if (k < j["columns"][0].get<int>() || k >= j["columns"][1].get<int>()) continue;
+        pooled += std::pow(relative_noise(id, k, 2 - c), 2);
+        ++n;
+      }
+      // The box filter's term, counted twice (the curvature from the neighbouring columns is an
+      // estimate; the rows' footprint adds less).
+      auto curvature = [](double a, double b, double c2) { return (a - 2.0 * b + c2) / b; };
+      const double box = std::abs(curvature(left->second.sample_radiance[c], here->second.sample_radiance[c],
+                                            right->second.sample_radiance[c]) -
+                                  curvature(left->second.white_radiance, here->second.white_radiance,
+                                            right->second.white_radiance)) /
+                         24.0;
+      EXPECT_LE(std::abs(relative_error), 5.0 * std::sqrt(pooled / n) + 2.0 * box + 1e-6)
+          << id << " column " << column << " channel " << c;
     }
     ++compared;
   }
-  EXPECT_GT(compared, 200);
-  EXPECT_LT(worst, 1.0) << worst;
+  // Every column of both lights in the usable region but the table's ends is compared.
+  EXPECT_GE(compared, 2 * (j["columns"][1].get<int>() - j["columns"][0].get<int>() - 2));
+  EXPECT_GT(compared, 400);
 }
 
 }  // namespace

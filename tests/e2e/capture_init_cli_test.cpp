@@ -23,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // A small simulated capture: 24 rows about the optical centre, three lights, three exposures.
-fs::path simulate(const std::string& tag, const std::string& extra = "") {
+fs::path simulate_small_capture(const std::string& tag, const std::string& extra = "") {
   const fs::path dir = temp_dir(tag);
   const auto r = run_cli(
       "simulate --material gold --rows 24 --lights 0,-20,-40 --exposures 0.01,0.04,0.16 "
@@ -33,14 +33,14 @@ fs::path simulate(const std::string& tag, const std::string& extra = "") {
   return dir;
 }
 
-struct Row {
+struct TableRow {
   double beta = 0, u = 0;
   std::string flags;
 };
 // (light, column) → β, u_β of channel g, flags.
-std::map<std::pair<std::string, int>, Row> read_table(const fs::path& csv) {
+std::map<std::pair<std::string, int>, TableRow> read_beta_g(const fs::path& csv) {
   const CsvTable t = read_csv(csv);
-  std::map<std::pair<std::string, int>, Row> out;
+  std::map<std::pair<std::string, int>, TableRow> out;
   for (std::size_t i = 0; i < t.row_count(); ++i)
     out[{t.text(i, t.column_index("light_id")), static_cast<int>(t.number(i, "column"))}] = {
         t.number(i, "beta_g"), t.number(i, "u_beta_g"), t.text(i, t.column_index("flags"))};
@@ -48,14 +48,14 @@ std::map<std::pair<std::string, int>, Row> read_table(const fs::path& csv) {
 }
 
 // The simulator's reference_rows / radiance_factor line of its manifest.
-std::string manifest_line(const std::string& text, const std::string& key) {
+std::string manifest_field_line(const std::string& text, const std::string& key) {
   std::smatch m;
   EXPECT_TRUE(std::regex_search(text, m, std::regex("\n(" + key + " = [^\n]*)"))) << key;
   return m.size() > 1 ? m[1].str() : "";
 }
 
 TEST(CaptureInitCli, FindsTheSimulatorsStripsAndColumnsAndExtractsTheSameBeta) {
-  const fs::path dir = simulate("capinit_sim");
+  const fs::path dir = simulate_small_capture("capinit_sim");
   const fs::path cap = dir / "cap";
   auto r = run_cli("capture init " + q(cap) + " --setup " + q(cap / "setup.toml") + " --out " +
                    q(dir / "manifest.toml") + " --json");
@@ -79,14 +79,14 @@ TEST(CaptureInitCli, FindsTheSimulatorsStripsAndColumnsAndExtractsTheSameBeta) {
   const std::string sim_manifest = read_text(cap / "manifest.toml");
   std::string ours = read_text(dir / "manifest.toml");
   ours = std::regex_replace(ours, std::regex("radiance_factor = [^\n]*"),
-                            manifest_line(sim_manifest, "radiance_factor"));
+                            manifest_field_line(sim_manifest, "radiance_factor"));
   write_text(dir / "manifest.toml", ours);
   r = run_cli("extract " + q(cap / "manifest.toml") + " --quiet --out " + q(dir / "sim.csv"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = run_cli("extract " + q(dir / "manifest.toml") + " --quiet --out " + q(dir / "ours.csv"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto sim = read_table(dir / "sim.csv");
-  const auto mine = read_table(dir / "ours.csv");
+  const auto sim = read_beta_g(dir / "sim.csv");
+  const auto mine = read_beta_g(dir / "ours.csv");
 
   // Columns: every column written is one the simulator's manifest measures neither saturated
   // nor outside the usable region; the column just outside each end is not (or is the usable
@@ -122,7 +122,7 @@ TEST(CaptureInitCli, FindsTheSimulatorsStripsAndColumnsAndExtractsTheSameBeta) {
 }
 
 TEST(CaptureInitCli, PreviewIsOnePictureWithAPanelPerLight) {
-  const fs::path dir = simulate("capinit_preview");
+  const fs::path dir = simulate_small_capture("capinit_preview");
   const fs::path cap = dir / "cap";
   const auto r = run_cli("capture init " + q(cap) + " --setup " + q(cap / "setup.toml") + " --out " +
                          q(dir / "m.toml") + " --preview " + q(dir / "preview.png"));
@@ -135,7 +135,7 @@ TEST(CaptureInitCli, PreviewIsOnePictureWithAPanelPerLight) {
 }
 
 TEST(CaptureInitCli, GroupsByACsvAndFindsDarkFramesGivenApart) {
-  const fs::path dir = simulate("capinit_csv");
+  const fs::path dir = simulate_small_capture("capinit_csv");
   const fs::path cap = dir / "cap", photos = dir / "photos", darks = dir / "darks";
   fs::create_directories(photos);
   fs::create_directories(darks);
@@ -167,7 +167,7 @@ TEST(CaptureInitCli, GroupsByACsvAndFindsDarkFramesGivenApart) {
 
 // Each case: what is done to a fresh capture, the arguments after the photographs, and a part
 // of the message.
-struct BadCase {
+struct CaptureBadCase {
   std::string name;
   std::function<void(const fs::path& cap)> spoil;
   std::string args;
@@ -175,9 +175,9 @@ struct BadCase {
 };
 
 TEST(CaptureInitCli, EveryBadInputIsExitTwoWithAMessageAndNoManifest) {
-  const fs::path dir = simulate("capinit_bad");
+  const fs::path dir = simulate_small_capture("capinit_bad");
   const fs::path cap = dir / "cap";
-  const std::vector<BadCase> cases{
+  const std::vector<CaptureBadCase> cases{
       {"no exposure time",
        [](const fs::path& c) {
          cv::imwrite((c / "L0_extra.png").string(),

@@ -354,21 +354,27 @@ CaptureInitResult capture_init(const CaptureInitOptions& o) {
   for (std::size_t li = 0; li < r.lights.size(); ++li) {
     LightDetection& d = r.lights[li];
     const ScannedLight& sl = r.scan.lights[li];
-    std::vector<std::uint8_t> good(static_cast<std::size_t>(width), 0);
+    // Each pixel and channel of both strips must be usable (unsaturated and above the
+    // under-exposure floor, as the HDR merge judges it) in at least one exposure.
+    const int channels = d.picture.channels;
+    std::vector<std::uint8_t> ever_usable(static_cast<std::size_t>(band_end - band_begin) * width * channels, 0);
     for (const auto& im_info : sl.images) {
       const imaging::Image band = read_rows(im_info.file, o.scan.raw, band_begin, band_end);
       const double level = saturation_level(band.meta, o.sensor);
       unknown_saturation = unknown_saturation || !std::isfinite(level);
       for (float v : band.data) brightest = std::max(brightest, static_cast<double>(v));
-      const StripProfile a = strip_profile(band, above_rows, level),
-                         b = strip_profile(band, below_rows, level);
-      for (int c = 0; c < width; ++c) {
-        const auto k = static_cast<std::size_t>(c);
-        if (!a.saturated[k] && !b.saturated[k] && a.mean[k] > o.sensor.underexposed_dn &&
-            b.mean[k] > o.sensor.underexposed_dn)
-          good[k] = 1;
+      for (std::size_t i = 0; i < band.data.size() && i < ever_usable.size(); ++i) {
+        const double v = band.data[i];
+        if (v < level && v >= o.sensor.underexposed_dn) ever_usable[i] = 1;
       }
     }
+    std::vector<std::uint8_t> good(static_cast<std::size_t>(width), 1);
+    for (const RowBand& strip : {above_rows, below_rows})
+      for (int y = strip.begin; y < strip.end; ++y)
+        for (int c = 0; c < width; ++c)
+          for (int ch = 0; ch < channels; ++ch)
+            if (!ever_usable[(static_cast<std::size_t>(y - band_begin) * width + c) * channels + ch])
+              good[static_cast<std::size_t>(c)] = 0;
     for (int c = 0; c < width; ++c) {
       const auto k = static_cast<std::size_t>(c);
       good_all[k] = good_all[k] && good[k] && c >= r.usable_first && c < r.usable_end;
