@@ -165,6 +165,29 @@ TEST(CaptureInitCli, GroupsByACsvAndFindsDarkFramesGivenApart) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
+TEST(CaptureInitCli, AMattSampleNeedsTheReferenceSaid) {
+  // A Lambertian grey sample: both strips' profiles are a diffuse white's (up to noise), so the
+  // profile cannot decide; --reference does.
+  const fs::path dir = temp_dir("capinit_matt");
+  write_text(dir / "lambert.json", R"({"model":"lambert","params":{"kd":[0.3,0.3,0.3]}})");
+  auto r =
+      run_cli("simulate --material " + q(dir / "lambert.json") +
+              " --rows 24 --lights 0,-20 --exposures 0.04,0.16 --seed 3 --quiet --out " + q(dir / "cap"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string common = "capture init " + q(dir / "cap") + " --setup " + q(dir / "cap" / "setup.toml") +
+                             " --out " + q(dir / "m.toml");
+  r = run_cli(common);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("cannot tell the reference white from the sample"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--reference above|below"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "m.toml"));
+  r = run_cli(common + " --reference below --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["reference_decided_by"], "--reference");
+  EXPECT_GE(j["reference_rows"][0].get<int>(), 12);
+}
+
 // Each case: what is done to a fresh capture, the arguments after the photographs, and a part
 // of the message.
 struct CaptureBadCase {
