@@ -55,6 +55,8 @@ const photogonio::cli::CommandSpec capture_init_command{
         for (const auto& p : a->photos) o.scan.photos.emplace_back(p);
         for (const auto& p : a->darks) o.scan.darks.emplace_back(p);
         o.scan.lights_from = a->lights_from;
+        o.scan.exclude = {out};
+        if (!a->preview.empty()) o.scan.exclude.emplace_back(a->preview);
         o.setup = a->setup;
         o.manifest = out;
         o.reference = parse_enum<measure::ReferenceSide>(a->reference, "--reference");

@@ -357,7 +357,8 @@ CaptureInitResult capture_init(const CaptureInitOptions& o) {
     // Each pixel and channel of both strips must be usable (unsaturated and above the
     // under-exposure floor, as the HDR merge judges it) in at least one exposure.
     const int channels = d.picture.channels;
-    std::vector<std::uint8_t> ever_usable(static_cast<std::size_t>(band_end - band_begin) * width * channels, 0);
+    std::vector<std::uint8_t> ever_usable(static_cast<std::size_t>(band_end - band_begin) * width * channels,
+                                          0);
     for (const auto& im_info : sl.images) {
       const imaging::Image band = read_rows(im_info.file, o.scan.raw, band_begin, band_end);
       const double level = saturation_level(band.meta, o.sensor);

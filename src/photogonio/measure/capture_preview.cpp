@@ -73,7 +73,8 @@ imaging::Image capture_preview(const CaptureInitResult& r, const PreviewOptions&
     const int pw = std::max(1, static_cast<int>(std::lround(im.width * sx)));
     const int ph = std::max(1, static_cast<int>(std::lround(im.height * sy)));
     cv::Mat picture;
-    cv::resize(tone_map(im), picture, {pw, ph}, 0, 0, sx < 1.0 && sy < 1.0 ? cv::INTER_AREA : cv::INTER_NEAREST);
+    cv::resize(tone_map(im), picture, {pw, ph}, 0, 0,
+               sx < 1.0 && sy < 1.0 ? cv::INTER_AREA : cv::INTER_NEAREST);
     cv::Mat panel(ph + kTitleHeight, pw, CV_8UC3, cv::Scalar(30, 30, 30));
     picture.copyTo(panel(cv::Rect(0, kTitleHeight, pw, ph)));
     auto px = [&](double column) {
@@ -101,7 +102,8 @@ imaging::Image capture_preview(const CaptureInitResult& r, const PreviewOptions&
     text(panel,
          d.id + "   " + d.image.filename().string() + "   " + format_number(d.exposure_s) + " s   columns " +
              std::to_string(first) + "-" + std::to_string(end - 1) +
-             (sy > sx * 1.05 ? "   (rows stretched x" + format_number(std::round(10.0 * sy / sx) / 10.0) + ")" : ""),
+             (sy > sx * 1.05 ? "   (rows stretched x" + format_number(std::round(10.0 * sy / sx) / 10.0) + ")"
+                             : ""),
          {6, 18});
     panels.push_back(panel);
   }

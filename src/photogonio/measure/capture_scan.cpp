@@ -150,6 +150,7 @@ CaptureScan scan_capture(const ScanOptions& options, const geometry::Setup& setu
   // Every file once, photographs and dark frames apart.
   std::vector<fs::path> photo_files, dark_files;
   std::set<std::string> seen;
+  for (const auto& e : options.exclude) seen.insert(canonical_key(e));
   auto add = [&](const fs::path& f, bool dark) {
     if (!seen.insert(canonical_key(f)).second) return;
     (dark ? dark_files : photo_files).push_back(f);

@@ -41,6 +41,8 @@ struct ScanOptions {
   std::vector<std::filesystem::path> darks;   // --dark: files or folders
   std::string lights_from = "name";           // "name" | a CSV file,light_id[,exposure_s]
   imaging::RawDecode raw;
+  // Files a folder's listing leaves out (this run's own outputs: a preview PNG beside the photos).
+  std::vector<std::filesystem::path> exclude;
 };
 
 // The file extensions a folder's images are recognised by (lower case, with the dot): TIFF,
