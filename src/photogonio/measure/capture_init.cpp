@@ -120,6 +120,18 @@ std::vector<double> light_irradiance(const geometry::Setup& setup, std::size_t l
 
 double centre_of(const RowBand& b) { return 0.5 * (b.begin + b.end - 1); }
 
+// The image with each k × k block averaged (the last partial blocks dropped).
+imaging::Image bin_picture(const imaging::Image& im, int k) {
+  if (k <= 1) return im;
+  imaging::Image out(im.width / k, im.height / k, im.channels, 0.0f);
+  out.meta = im.meta;
+  const float w = 1.0f / static_cast<float>(k * k);
+  for (int y = 0; y < out.height * k; ++y)
+    for (int x = 0; x < out.width * k; ++x)
+      for (int c = 0; c < im.channels; ++c) out.at(x / k, y / k, c) += w * im.at(x, y, c);
+  return out;
+}
+
 // The reference factor option: a number, or a spectrum file (resolved).
 struct ReferenceFactor {
   double value = 1.0;
@@ -325,6 +337,10 @@ CaptureInitResult capture_init(const CaptureInitOptions& o) {
     }
     d.saturated_fraction = best_fraction;
     d.bands = detect_bands(d.picture, r.usable_first, r.usable_end, o.strips);
+    // Only the preview needs the picture from here on: binned to about 1000 columns over the
+    // cylinder (a 24-MP image is not held once per light).
+    d.picture_bin = std::max(1, (r.cylinder_end - r.cylinder_first) / 1000);
+    d.picture = bin_picture(d.picture, d.picture_bin);
     std::tie(d.above, d.below) = bands_nearest(d.bands, centre_row, d.image.string());
     r.lights.push_back(std::move(d));
   }
@@ -357,6 +373,7 @@ CaptureInitResult capture_init(const CaptureInitOptions& o) {
     // Each pixel and channel of both strips must be usable (unsaturated and above the
     // under-exposure floor, as the HDR merge judges it) in at least one exposure.
     const int channels = d.picture.channels;
+    StripProfile a, b;  // the strips in the best-exposed image
     std::vector<std::uint8_t> ever_usable(static_cast<std::size_t>(band_end - band_begin) * width * channels,
                                           0);
     for (const auto& im_info : sl.images) {
@@ -364,6 +381,10 @@ CaptureInitResult capture_init(const CaptureInitOptions& o) {
       const double level = saturation_level(band.meta, o.sensor);
       unknown_saturation = unknown_saturation || !std::isfinite(level);
       for (float v : band.data) brightest = std::max(brightest, static_cast<double>(v));
+      if (im_info.file == d.image) {
+        a = strip_profile(band, above_rows, level);
+        b = strip_profile(band, below_rows, level);
+      }
       for (std::size_t i = 0; i < band.data.size() && i < ever_usable.size(); ++i) {
         const double v = band.data[i];
         if (v < level && v >= o.sensor.underexposed_dn) ever_usable[i] = 1;
@@ -381,9 +402,8 @@ CaptureInitResult capture_init(const CaptureInitOptions& o) {
       good_all[k] = good_all[k] && good[k] && c >= r.usable_first && c < r.usable_end;
       d.good_columns += good[k] && c >= r.usable_first && c < r.usable_end ? 1 : 0;
     }
-    const double level = saturation_level(d.picture.meta, o.sensor);
-    const StripProfile a = strip_profile(d.picture, above_rows, level),
-                       b = strip_profile(d.picture, below_rows, level);
+    d.above_profile = a.mean;
+    d.below_profile = b.mean;
     std::vector<std::uint8_t> ok(static_cast<std::size_t>(width), 0);
     for (int c = r.usable_first; c < r.usable_end; ++c) {
       const auto k = static_cast<std::size_t>(c);
@@ -450,9 +470,7 @@ CaptureInitResult capture_init(const CaptureInitOptions& o) {
 
   // 6. Edges, by the simple measurement, on the reference strip of each light's best image.
   for (auto& d : r.lights) {
-    const StripProfile p =
-        strip_profile(d.picture, r.reference_rows, std::numeric_limits<double>::infinity());
-    d.reference_profile = p.mean;
+    d.reference_profile = r.reference_below ? d.below_profile : d.above_profile;
     d.edges = simple_edge_columns(setup, d.id, centre_of(r.reference_rows), d.reference_profile);
   }
 

@@ -65,11 +65,15 @@ struct LightDetection {
   // Relative RMS residual of each strip's column profile from a diffuse white's
   // (s · cos θ_i / |PL|², s fitted): small for the reference white.
   double residual_above = 0.0, residual_below = 0.0;
-  int profile_columns = 0;               // columns that entered the residuals
-  int good_columns = 0;                  // usable columns where both strips are lit and unsaturated
-  std::vector<float> reference_profile;  // the reference strip's channel mean per column
+  int profile_columns = 0;  // columns that entered the residuals
+  int good_columns = 0;     // usable columns where both strips are lit and unsaturated
+  // Each strip's channel mean per column in the best-exposed image; the reference's.
+  std::vector<float> above_profile, below_profile, reference_profile;
   EdgeColumns edges;
-  imaging::Image picture;  // the best-exposed image (for the preview)
+  // The best-exposed image binned picture_bin × picture_bin (for the preview): source pixel
+  // (x, y) is picture pixel (x / picture_bin, y / picture_bin).
+  imaging::Image picture;
+  int picture_bin = 1;
 };
 
 struct CaptureInitResult {

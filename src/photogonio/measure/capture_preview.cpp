@@ -61,13 +61,17 @@ imaging::Image capture_preview(const CaptureInitResult& r, const PreviewOptions&
   std::vector<cv::Mat> panels;
   for (const auto& d : r.lights) {
     // The cylinder's columns and a margin of 3 % of them each side.
+    // Source columns [first, end); the picture is binned by k.
+    const int k = std::max(1, d.picture_bin);
     const int margin = std::max(4, (r.cylinder_end - r.cylinder_first) * 3 / 100);
     const int first = std::max(0, r.cylinder_first - margin);
-    const int end = std::min(d.picture.width, std::max(r.cylinder_end + margin, first + 1));
-    imaging::Image im(end - first, d.picture.height, d.picture.channels);
+    const int end = std::min(d.picture.width * k, std::max(r.cylinder_end + margin, first + k));
+    const int binned_first = first / k;
+    const int binned_end = std::min(d.picture.width, std::max(binned_first + 1, (end + k - 1) / k));
+    imaging::Image im(binned_end - binned_first, d.picture.height, d.picture.channels);
     for (int y = 0; y < im.height; ++y)
       for (int x = 0; x < im.width; ++x)
-        for (int c = 0; c < im.channels; ++c) im.at(x, y, c) = d.picture.at(x + first, y, c);
+        for (int c = 0; c < im.channels; ++c) im.at(x, y, c) = d.picture.at(x + binned_first, y, c);
     const double sx = static_cast<double>(o.panel_width_px) / im.width;
     const double sy = std::max(sx, static_cast<double>(o.min_panel_height_px) / im.height);
     const int pw = std::max(1, static_cast<int>(std::lround(im.width * sx)));
@@ -78,9 +82,11 @@ imaging::Image capture_preview(const CaptureInitResult& r, const PreviewOptions&
     cv::Mat panel(ph + kTitleHeight, pw, CV_8UC3, cv::Scalar(30, 30, 30));
     picture.copyTo(panel(cv::Rect(0, kTitleHeight, pw, ph)));
     auto px = [&](double column) {
-      return static_cast<int>(std::lround((column - first + 0.5) * pw / im.width));
+      return static_cast<int>(std::lround(((column + 0.5) / k - binned_first) * pw / im.width));
     };
-    auto py = [&](double row) { return kTitleHeight + static_cast<int>(std::lround(row * ph / im.height)); };
+    auto py = [&](double row) {
+      return kTitleHeight + static_cast<int>(std::lround(row / k * ph / im.height));
+    };
     // Strips: their first and end rows.
     for (const auto& [band, colour] :
          {std::pair{r.sample_rows, kSample}, std::pair{r.reference_rows, kReference}}) {
