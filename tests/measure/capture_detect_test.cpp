@@ -88,6 +88,10 @@ TEST(StripDetect, StripRowsKeepAMarginAndLieNearestTheCentre) {
   EXPECT_EQ(below.begin, 36);
   EXPECT_EQ(below.count(), 5);
   EXPECT_THROW(strip_rows({10, 13}, 31.5, o, "x"), InputError);
+  // A tall band: the margin stays an edge's width (10 rows), the strip next to it.
+  const RowBand tall = strip_rows({0, 1295}, 1295.5, o, "x");
+  EXPECT_EQ(tall.end, 1285);
+  EXPECT_EQ(tall.count(), 5);
 }
 
 TEST(StripDetect, OneBandIsNotTwoStrips) {

@@ -106,8 +106,9 @@ std::pair<RowBand, RowBand> bands_nearest(const DetectedBands& found, double cen
 
 RowBand strip_rows(const RowBand& band, double centre_row, const StripDetectOptions& options,
                    const std::string& source) {
-  const int margin = std::max(options.min_margin_rows,
-                              static_cast<int>(std::lround(options.margin_fraction * band.count())));
+  const int margin =
+      std::clamp(static_cast<int>(std::lround(options.margin_fraction * band.count())),
+                 options.min_margin_rows, std::max(options.min_margin_rows, options.max_margin_rows));
   RowBand inner{band.begin + margin, band.end - margin};
   if (inner.count() < 1)
     throw InputError(source, 0, "",

@@ -20,6 +20,7 @@ struct StripDetectOptions {
   int min_band_rows = 3;         // a shorter run of uniform rows is not a band
   double margin_fraction = 0.1;  // rows left out at each edge of a band: this fraction of it,
   int min_margin_rows = 2;       // but at least this many
+  int max_margin_rows = 10;      // and at most this many (an edge's blur, not the band's size)
   int max_strip_rows = 8;        // a strip's rows: at most this many, nearest the optical centre
   // A band whose median signal is below this fraction of the brightest band's is unlit (the
   // background above or below the cylinder, a black mask) and is not a strip.
