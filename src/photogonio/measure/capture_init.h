@@ -17,6 +17,7 @@
 
 #include "photogonio/imaging/image.h"
 #include "photogonio/measure/capture_scan.h"
+#include "photogonio/measure/edge_columns.h"
 #include "photogonio/measure/manifest.h"
 #include "photogonio/measure/strip_detect.h"
 
@@ -44,15 +45,6 @@ struct CaptureInitOptions {
   // usable region's pixels saturated.
   double max_saturated_fraction = 0.02;
   SensorSettings sensor;  // saturation_fraction and underexposed_dn of the column check
-};
-
-// A column of an edge of the cylinder's picture in one light's image; NaN when not found /
-// not in the picture.
-struct EdgeColumns {
-  double silhouette_predicted = std::numeric_limits<double>::quiet_NaN();  // the lit side's
-  double silhouette_measured = std::numeric_limits<double>::quiet_NaN();
-  double terminator_predicted = std::numeric_limits<double>::quiet_NaN();
-  double terminator_measured = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct LightDetection {
@@ -94,12 +86,5 @@ struct CaptureInitResult {
 // Throws InputError (bad input: no exposure time, an image of no light, a light without images,
 // no strips, ambiguous reference, no usable column, a bad --reference-factor, …).
 CaptureInitResult capture_init(const CaptureInitOptions& options);
-
-// A simple measurement of the lit silhouette and the terminator on the reference strip's
-// column profile (half-height crossing of the step at the silhouette; the ramp near the
-// terminator extrapolated to zero), beside the setup's predicted columns. The preview draws it;
-// the geometry check measures these edges with its own method.
-EdgeColumns simple_edge_columns(const geometry::Setup& setup, const std::string& light_id,
-                                double reference_row, const std::vector<float>& profile);
 
 }  // namespace photogonio::measure
