@@ -19,6 +19,7 @@ struct ExtractArgs {
   std::string manifest;
   int stride = 0;
   bool brdf = false;
+  double geometry_tolerance_deg = measure::GeometryCheckOptions{}.tolerance_deg;
 };
 
 const photogonio::cli::CommandSpec extract_command{
@@ -30,6 +31,12 @@ const photogonio::cli::CommandSpec extract_command{
       cmd.add_option("--stride", a->stride, "column stride (default: the manifest's column_stride)")
           .at_least(0);
       cmd.add_flag("--brdf", a->brdf, "write f_r = β/π (1/sr) instead of the radiance factor β");
+      cmd.add_option(
+             "--geometry-tolerance-deg", a->geometry_tolerance_deg,
+             "largest disagreement of the cylinder's edges in the pictures with the setup, in degrees "
+             "of theta_S (0: no geometry check)")
+          .capture_default_str()
+          .at_least(0);
       cli::add_force_option(cmd, a->common);
       cli::add_quiet_option(cmd, a->common);
       cli::add_json_option(cmd, a->common);
@@ -43,6 +50,7 @@ const photogonio::cli::CommandSpec extract_command{
         measure::ExtractOptions opt;
         opt.column_stride = a->stride;
         opt.quantity = a->brdf ? "brdf" : "radiance_factor";
+        opt.geometry_check.tolerance_deg = a->geometry_tolerance_deg;
         measure::ExtractSummary s;
         measure::SampleTable t = measure::extract(m, opt, &s);
         Provenance p;

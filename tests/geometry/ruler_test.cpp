@@ -113,5 +113,60 @@ TEST(Ruler, BadBandsAndBlankImagesAreInputErrors) {
   EXPECT_THROW(find_ticks(img, 0, 10), InputError);
 }
 
+// A 1200-px-wide camera 700 mm from the cylinder and a spurious shallow tick (a speck) 3 px beside
+// a real one: the speck is rejected and the refinement converges to the true angles; without the
+// rejection the pairing by order is off by one tick and the fit is not reported as converged.
+TEST(Ruler, ASpuriousShallowTickBesideARealOneIsRejected) {
+  geometry::Setup truth = default_setup({0.0});
+  truth.camera.width_px = 1200;
+  truth.camera.height_px = 40;
+  truth.camera.principal_x_px = 599.5;
+  truth.camera.principal_y_px = 19.5;
+  truth.camera.distance_mm = 700.0;
+  truth.camera.focal_px = 3000.0;
+  geometry::Setup nominal = truth;  // what the user measured
+  nominal.camera.distance_mm = 680.0;
+  nominal.camera.focal_px = 3030.0;
+  nominal.camera.principal_x_px = 604.5;
+  const RulerSpec ruler = ruler_every(10.0, 80.0);
+  Eigen::ArrayXXd img = render_ruler_image(truth, ruler, {12, 28, 4, 1.0, 0.005, 0.02, 7});
+  const auto clean = find_ticks(img, 0, 16);
+  // The speck: one column 3 px right of the tick nearest θ_S = 20°, a third darker.
+  double real = 0.0, best = 1e9;
+  for (const FoundTick& t : clean) {
+    const double ts = rad_to_deg(surface_point(truth, t.column_px, 19.5)->theta_s_rad);
+    if (std::abs(ts - 20.0) < best) best = std::abs(ts - 20.0), real = t.column_px;
+  }
+  const int speck = static_cast<int>(std::lround(real)) + 3;
+  img.col(speck) *= 0.62;
+  const auto found = find_ticks(img, 0, 16);
+  ASSERT_EQ(found.size(), clean.size() + 1);  // the tick finder takes the speck for a tick
+
+  const TickScreening screened = reject_spurious_ticks(found);
+  ASSERT_EQ(screened.rejected.size(), 1u);
+  EXPECT_LT(std::abs(screened.rejected[0].column_px - speck),
+            std::abs(screened.rejected[0].column_px - real));
+  EXPECT_EQ(screened.kept.size(), clean.size());
+  EXPECT_TRUE(reject_spurious_ticks(clean).rejected.empty());
+
+  const RulerCalibration cal = calibrate_ruler(nominal, found, ruler.tick_theta_s_deg, 19.5);
+  EXPECT_EQ(cal.rejected_ticks, 1);
+  EXPECT_TRUE(cal.converged) << cal.status;
+  EXPECT_LT(cal.after_refine.rms_deg, cal.before.rms_deg);
+  EXPECT_LT(cal.after_refine.rms_deg, 0.1);
+  for (double c : {400.0, 600.0, 800.0})
+    EXPECT_NEAR(rad_to_deg(surface_point(cal.refined, c, 19.5)->theta_s_rad),
+                rad_to_deg(surface_point(truth, c, 19.5)->theta_s_rad), 0.2);
+
+  // Without the rejection: whatever the optimiser's stop reason, a fit left worse than the
+  // nominal setup (here: run off to an impossible one) is not reported as converged.
+  RulerRefineOptions keep;
+  keep.reject_spurious = false;
+  const RulerCalibration raw = calibrate_ruler(nominal, found, ruler.tick_theta_s_deg, 19.5, keep);
+  EXPECT_FALSE(raw.converged) << raw.status;
+  EXPECT_EQ(raw.status.rfind("not converged", 0), 0u) << raw.status;
+  EXPECT_FALSE(raw.after_refine.rms_deg <= raw.before.rms_deg);
+}
+
 }  // namespace
 }  // namespace photogonio::geometry

@@ -8,6 +8,7 @@
 #include <unsupported/Eigen/NonLinearOptimization>
 #include <unsupported/Eigen/NumericalDiff>
 
+#include "photogonio/core/csv.h"
 #include "photogonio/core/error.h"
 #include "photogonio/core/units.h"
 #include "photogonio/geometry/camera_model.h"
@@ -248,6 +249,28 @@ std::vector<TickMatch> match_by_order(const Setup& setup, const std::vector<Foun
 
 }  // namespace
 
+TickScreening reject_spurious_ticks(const std::vector<FoundTick>& found) {
+  std::vector<FoundTick> t = found;
+  std::sort(t.begin(), t.end(),
+            [](const FoundTick& a, const FoundTick& b) { return a.column_px < b.column_px; });
+  TickScreening out;
+  std::vector<std::uint8_t> drop(t.size(), 0);
+  const auto gap = [&](std::size_t i) { return t[i + 1].column_px - t[i].column_px; };  // i → i+1
+  // Spacing: a gap much shorter than the gaps beside it.
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+    const double g = gap(i);
+    const double before = i > 0 ? gap(i - 1) : std::numeric_limits<double>::infinity();
+    const double after = i + 2 < t.size() ? gap(i + 1) : std::numeric_limits<double>::infinity();
+    if (std::isinf(before) && std::isinf(after)) continue;
+    if (g < 0.3 * std::min(before, after)) drop[t[i].depth < t[i + 1].depth ? i : i + 1] = 1;
+  }
+  // Depth: much shallower than both neighbours.
+  for (std::size_t i = 1; i + 1 < t.size(); ++i)
+    if (t[i].depth < 0.4 * std::min(t[i - 1].depth, t[i + 1].depth)) drop[i] = 1;
+  for (std::size_t i = 0; i < t.size(); ++i) (drop[i] ? out.rejected : out.kept).push_back(t[i]);
+  return out;
+}
+
 RulerComparison compare_ruler(const Setup& setup, const std::vector<FoundTick>& found,
                               const std::vector<double>& tick_theta_s_deg, double row_px) {
   return match_ticks(setup, found, tick_theta_s_deg, row_px, 0.5);
@@ -355,10 +378,14 @@ std::string lm_status(Eigen::LevenbergMarquardtSpace::Status s) {
 
 }  // namespace
 
-RulerCalibration calibrate_ruler(const Setup& setup, const std::vector<FoundTick>& found,
+RulerCalibration calibrate_ruler(const Setup& setup, const std::vector<FoundTick>& found_all,
                                  const std::vector<double>& tick_theta_s_deg, double row_px,
                                  const RulerRefineOptions& o) {
   RulerCalibration cal;
+  TickScreening screened = reject_spurious_ticks(found_all);
+  if (!o.reject_spurious) screened = {found_all, {}};
+  const std::vector<FoundTick>& found = screened.kept;
+  cal.rejected_ticks = static_cast<int>(screened.rejected.size());
   cal.before = compare_ruler(setup, found, tick_theta_s_deg, row_px);
   // (b) Levenberg–Marquardt on the chosen camera parameters. The printed tick of each found
   // tick is decided first by order, then by nearest θ_S with each refined setup until the
@@ -414,11 +441,19 @@ RulerCalibration calibrate_ruler(const Setup& setup, const std::vector<FoundTick
     const auto status = lm.minimize(x);
     cal.iterations += static_cast<int>(lm.iter);
     cal.status = lm_status(status);
+    cal.converged = cal.status.rfind("converged", 0) == 0;
     current = res.apply(x);
   }
   cal.refined = current;
-  validate_setup(cal.refined, "refined setup");
-  cal.after_refine = recompare_ruler(cal.refined, pairs, row_px);
+  std::string invalid;  // a fit that ran off to a setup that cannot be
+  try {
+    validate_setup(cal.refined, "refined setup");
+    cal.after_refine = recompare_ruler(cal.refined, pairs, row_px);
+  } catch (const InputError& e) {
+    invalid = e.what();
+    cal.after_refine = {};
+    cal.after_refine.rms_deg = cal.after_refine.max_abs_deg = std::numeric_limits<double>::infinity();
+  }
   cal.after_refine.unmatched_found += static_cast<int>(found.size() - pairs.size());
   // The nominal setup's errors on the final pairs (nearest matching can mistake a tick for its
   // neighbour when the nominal setup is degrees off). (a) [Sole2019]'s constant offset
@@ -433,6 +468,17 @@ RulerCalibration calibrate_ruler(const Setup& setup, const std::vector<FoundTick
   }
   cal.after_offset = summarise(offset_pairs);
   cal.after_offset.unmatched_found = cal.before.unmatched_found;
+  // A fit that leaves the matched ticks worse than the nominal setup did has not converged,
+  // whatever the optimiser's stop reason.
+  if (!invalid.empty()) {
+    cal.converged = false;
+    cal.status = "not converged: the fit ran off to an impossible setup (" + invalid + ")";
+  } else if (!(cal.after_refine.rms_deg <= cal.before.rms_deg)) {
+    cal.converged = false;
+    cal.status = "not converged: the refined setup's RMS " + format_number(cal.after_refine.rms_deg) +
+                 "° is worse than the nominal setup's " + format_number(cal.before.rms_deg) + "° (" +
+                 cal.status + ")";
+  }
   return cal;
 }
 

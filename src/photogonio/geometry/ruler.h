@@ -60,6 +60,16 @@ struct FoundTick {
 std::vector<FoundTick> find_ticks(const Eigen::ArrayXXd& image, int row_begin, int row_end,
                                   const TickFinderOptions& options = {});
 
+// The found ticks without the spurious ones (a speck of dust, a printing flaw beside a tick):
+//  - spacing: of two ticks whose gap is under 0.3 of the gaps on either side of them (the
+//    printed spacing changes slowly along the ruler), the shallower is rejected;
+//  - depth: a tick shallower than 0.4 of both its neighbours is rejected (real ticks fade
+//    gradually towards the grazing edges).
+struct TickScreening {
+  std::vector<FoundTick> kept, rejected;  // in column order
+};
+TickScreening reject_spurious_ticks(const std::vector<FoundTick>& found);
+
 struct TickMatch {
   double theta_s_true_deg;   // printed
   double column_px;          // found
@@ -89,6 +99,7 @@ struct RulerRefineOptions {
   // Weak priors keep nearly degenerate directions (principal x vs yaw) at their nominal
   // values: residual (p − p0)/scale × prior_weight_deg is added per parameter.
   double prior_weight_deg = 1e-3;
+  bool reject_spurious = true;  // leave out spurious ticks first (reject_spurious_ticks)
 };
 
 struct RulerCalibration {
@@ -98,7 +109,12 @@ struct RulerCalibration {
   Setup refined;  // (b)
   RulerComparison after_refine;
   int iterations = 0;
-  std::string status;                   // Eigen LevenbergMarquardt status
+  // Eigen LevenbergMarquardt's stop reason, or why the fit is not accepted: "not converged" when
+  // the refined setup's RMS on the matched ticks is worse than the nominal setup's, or the fit
+  // ran off to an invalid setup (after_refine's RMS is then infinite).
+  std::string status;
+  bool converged = false;               // the fit stopped at a minimum and improved the RMS
+  int rejected_ticks = 0;               // spurious ticks left out (reject_spurious_ticks)
   std::vector<std::string> parameters;  // refined parameter names
 };
 

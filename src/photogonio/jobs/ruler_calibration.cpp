@@ -132,6 +132,8 @@ RulerCalibrationResult run_ruler_calibration(const RulerCalibrationOptions& a) {
     const geometry::Camera& c = cal.refined.camera;
     j["refinement"] = {{"parameters", cal.parameters},
                        {"status", cal.status},
+                       {"converged", cal.converged},
+                       {"rejected_ticks", cal.rejected_ticks},
                        {"iterations", cal.iterations},
                        {"camera",
                         {{"distance_mm", c.distance_mm},
@@ -147,7 +149,17 @@ RulerCalibrationResult run_ruler_calibration(const RulerCalibrationOptions& a) {
             << " deg (offset " << cal.offset_deg << ")\n"
             << "(b) least squares: rms " << cal.after_refine.rms_deg << " max "
             << cal.after_refine.max_abs_deg << " deg; d_C " << c.distance_mm << " mm, f " << c.focal_px
-            << " px, c_x " << c.principal_x_px << " px, yaw " << c.yaw_deg << " deg\n";
+            << " px, c_x " << c.principal_x_px << " px, yaw " << c.yaw_deg << " deg\n"
+            << "    " << cal.status << " after " << cal.iterations << " iterations; post-fit RMS "
+            << cal.after_refine.rms_deg << " deg on " << cal.after_refine.ticks.size() << " ticks";
+    if (cal.rejected_ticks > 0) summary << " (" << cal.rejected_ticks << " spurious ticks left out)";
+    summary << "\n";
+    // A refined setup that fits the ticks worse than the nominal one (or is no setup) is not written.
+    if (!(cal.after_refine.rms_deg <= cal.before.rms_deg))
+      throw ComputeError(
+          "calibrate ruler --refine: " + cal.status +
+          "; neither the refined setup nor the calibration was written (check the ticks found, "
+          "--min-depth, and the nominal setup)");
     StagedFile staged(refined_path);
     {
       std::ofstream o(staged.path());

@@ -14,6 +14,8 @@
 #include "photogonio/imaging/hdr.h"
 #include "photogonio/imaging/image_io.h"
 #include "photogonio/imaging/strip.h"
+#include "photogonio/measure/geometry_check.h"
+#include "photogonio/measure/strip_rows.h"
 
 namespace photogonio::measure {
 namespace fs = std::filesystem;
@@ -86,7 +88,8 @@ struct MergedStrip {
 
 // HDR-merges the bracket over a band of rows and averages the strip's rows per column.
 MergedStrip merged_strip(const LightCapture& cap, const Manifest& m, const RowBand& rows, int column_begin,
-                         int column_end, int stride, const ExtractOptions& options) {
+                         int column_end, int stride, const ExtractOptions& options,
+                         std::vector<double>* full_width_mean = nullptr) {
   std::vector<imaging::BracketFile> files;
   for (std::size_t k = 0; k < cap.images.size(); ++k) {
     const auto& im = cap.images[k];
@@ -103,6 +106,7 @@ MergedStrip merged_strip(const LightCapture& cap, const Manifest& m, const RowBa
   read.row_begin = rows.begin;
   read.row_end = rows.end;
   const auto hdr = imaging::merge_linear_files(files, h, read, options.chunk_rows);
+  if (full_width_mean) *full_width_mean = band_column_mean(hdr);
   imaging::StripOptions so;
   so.row_begin = rows.begin;
   so.row_end = rows.end;
@@ -195,14 +199,17 @@ SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSum
   const geometry::ColumnRange columns{m.column_begin, m.column_end, stride};
 
   std::size_t done = 0;
+  std::vector<LightStripRows> strip_rows;  // for the geometry and swapped-strips checks
   for (const auto& cap : m.lights) {
     const auto lit_it = std::find_if(m.setup.lights.begin(), m.setup.lights.end(),
                                      [&](const geometry::Light& l) { return l.id == cap.id; });
     const int light_index = static_cast<int>(lit_it - m.setup.lights.begin());
     const geometry::Light& light = *lit_it;
 
+    LightStripRows& rows = strip_rows.emplace_back();
+    rows.light_id = cap.id;
     const MergedStrip sample =
-        merged_strip(cap, m, m.sample_rows, m.column_begin, m.column_end, stride, options);
+        merged_strip(cap, m, m.sample_rows, m.column_begin, m.column_end, stride, options, &rows.sample);
     const StripGeometry gs = strip_geometry(m.setup, light_index, m.sample_rows, columns, m.angle_rows);
     if (gs.column != sample.profile.column)
       throw ComputeError("extract: the strip's columns and the geometry's columns differ");
@@ -212,8 +219,8 @@ SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSum
     std::vector<double> ref_value(n * channels), ref_error(n * channels), ref_irr(n, 0.0);
     std::vector<std::uint8_t> ref_bad(n, 0), ref_saturated(n, 0), ref_under(n, 0);
     if (m.reference.kind == ReferenceKind::kWhiteOnCylinder) {
-      const MergedStrip ref =
-          merged_strip(cap, m, m.reference_rows, m.column_begin, m.column_end, stride, options);
+      const MergedStrip ref = merged_strip(cap, m, m.reference_rows, m.column_begin, m.column_end, stride,
+                                           options, &rows.reference);
       const StripGeometry gr = strip_geometry(m.setup, light_index, m.reference_rows, columns, m.angle_rows);
       for (std::size_t i = 0; i < n; ++i) {
         for (std::size_t c = 0; c < channels; ++c) {
@@ -382,6 +389,8 @@ SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSum
     if (options.progress) options.progress(done, m.lights.size());
   }
 
+  check_strips_not_swapped(m, strip_rows);
+  measure::require_geometry(m, check_geometry(m, strip_rows, options.geometry_check));
   t.validate("extract " + m.path.string());
 
   if (summary) {

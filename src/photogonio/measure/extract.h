@@ -9,6 +9,7 @@
 #include <functional>
 #include <string>
 
+#include "photogonio/measure/geometry_check.h"
 #include "photogonio/measure/manifest.h"
 #include "photogonio/measure/sample_table.h"
 
@@ -21,6 +22,9 @@ struct ExtractOptions {
   std::string quantity = "radiance_factor";
   // Rows read per band from the image files (bounded memory for large images).
   int chunk_rows = 256;
+  // The geometry check and the swapped-strips check (geometry_check.h) on the merged strips;
+  // a failed check is an InputError. tolerance_deg = 0 turns the geometry check off.
+  GeometryCheckOptions geometry_check;
   // Called after each light with (lights done, lights in total).
   std::function<void(std::size_t, std::size_t)> progress;
 };
@@ -36,7 +40,8 @@ struct ExtractSummary {
 
 // Throws InputError for bad captures (unreadable or truncated images, sizes that do not match
 // the setup or each other, strips outside the image, a strip saturated in every exposure at
-// every column). The table's metadata holds the setup, channels, units and the manifest.
+// every column, swapped strips, a setup that fails the geometry check). The table's metadata holds the setup,
+// channels, units and the manifest.
 SampleTable extract(const Manifest& manifest, const ExtractOptions& options = {},
                     ExtractSummary* summary = nullptr);
 

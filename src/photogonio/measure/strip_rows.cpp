@@ -1,0 +1,56 @@
+#include "photogonio/measure/strip_rows.h"
+
+#include <cmath>
+#include <limits>
+
+namespace photogonio::measure {
+
+std::vector<double> band_column_mean(const imaging::HdrResult& hdr) {
+  const imaging::Image& im = hdr.radiance;
+  std::vector<double> out(static_cast<std::size_t>(std::max(im.width, 0)), 0.0);
+  const double n = static_cast<double>(im.height) * im.channels;
+  for (int x = 0; x < im.width; ++x) {
+    double sum = 0.0;
+    bool saturated = false;
+    for (int y = 0; y < im.height; ++y)
+      for (int c = 0; c < im.channels; ++c) {
+        const std::size_t i = im.index(x, y, c);
+        if (!hdr.flags.empty() && (hdr.flags[i] & imaging::kHdrSaturated)) saturated = true;
+        sum += im.data[i];
+      }
+    out[static_cast<std::size_t>(x)] =
+        saturated || !(n > 0.0) ? std::numeric_limits<double>::quiet_NaN() : sum / n;
+  }
+  return out;
+}
+
+std::vector<LightStripRows> read_strip_rows(const Manifest& m, int chunk_rows) {
+  imaging::HdrOptions h;
+  h.noise.gain_e_per_dn = m.sensor.gain_e_per_dn;
+  h.noise.read_noise_dn = m.sensor.read_noise_dn;
+  h.saturation_fraction = m.sensor.saturation_fraction;
+  h.saturation_dn = m.sensor.saturation_dn;
+  h.underexposed_dn = m.sensor.underexposed_dn;
+  std::vector<LightStripRows> out;
+  for (const LightCapture& cap : m.lights) {
+    std::vector<imaging::BracketFile> files;
+    for (std::size_t k = 0; k < cap.images.size(); ++k) {
+      const auto& im = cap.images[k];
+      files.push_back({im.file, im.exposure_s, im.dark, m.path.string(), im.line,
+                       "lights[" + cap.id + "].images[" + std::to_string(k) + "].dark"});
+    }
+    LightStripRows r;
+    r.light_id = cap.id;
+    for (const auto* band : {&m.sample_rows, &m.reference_rows}) {
+      imaging::ReadOptions read;
+      read.row_begin = band->begin;
+      read.row_end = band->end;
+      const auto mean = band_column_mean(imaging::merge_linear_files(files, h, read, chunk_rows));
+      (band == &m.sample_rows ? r.sample : r.reference) = mean;
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace photogonio::measure

@@ -1,0 +1,236 @@
+// `photogonio capture check` and the geometry check of `extract` on simulated captures: the
+// true setup passes; a setup 20 mm, 1 %, 5 px and 2° off fails (exit 2, a message naming what
+// is likely wrong, nothing written); `--refine-setup` recovers θ_S within 0.2° of the truth on
+// every usable column from such setups over several perturbation seeds; swapped strips are
+// refused with both row ranges named.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <regex>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "photogonio/core/csv.h"
+#include "support/test_support.h"
+
+namespace photogonio {
+namespace {
+namespace fs = std::filesystem;
+using test::q;
+
+struct SetupValues {
+  double distance_mm = 650.0, focal_px = 9850.0, principal_x_px = 1203.5, yaw_deg = 0.1;
+  std::vector<double> theta_l_deg = {-20.0, -30.0, -40.0};
+};
+
+// A 2400 × 40 px sensor with the built-in setup's resolution (the cylinder spans ≈ 1700
+// columns); every light on one side, the case where the edges alone leave the camera
+// undetermined.
+std::string setup_toml(const SetupValues& v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << "[cylinder]\nradius_mm = 56.0\n[camera]\ndistance_mm = " << v.distance_mm
+    << "\nfocal_px = " << v.focal_px << "\nwidth_px = 2400\nheight_px = 40\nprincipal_px = ["
+    << v.principal_x_px << ", 19.5]\nyaw_deg = " << v.yaw_deg << "\n";
+  for (double t : v.theta_l_deg)
+    s << "[[light]]\nid = \"L" << t << "\"\ntheta_deg = " << t << "\ndistance_mm = 1922.0\n";
+  return s.str();
+}
+
+std::map<int, double> theta_s_of_row(const fs::path& setup, int row, const fs::path& out) {
+  const auto r = test::run_cli("geometry " + q(setup) + " --row " + std::to_string(row) + " --out " + q(out) +
+                               " --quiet --force");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const CsvTable t = read_csv(out);
+  std::map<int, double> m;
+  const std::size_t c = t.column_index("column"), s = t.column_index("theta_s_deg");
+  for (std::size_t i = 0; i < t.row_count(); ++i)
+    if (t.text(i, s) != "nan" && !t.text(i, s).empty()) m[static_cast<int>(t.number(i, c))] = t.number(i, s);
+  return m;
+}
+
+// The manifest's usable columns [begin, end).
+std::pair<int, int> manifest_columns(const std::string& text) {
+  std::smatch m;
+  const std::regex re(R"(columns\s*=\s*\[\s*(\d+)\s*,\s*(\d+)\s*\])");
+  EXPECT_TRUE(std::regex_search(text, m, re)) << text;
+  return {std::stoi(m[1]), std::stoi(m[2])};
+}
+
+std::string replace_setup_line(const std::string& text, const std::string& setup) {
+  return std::regex_replace(text, std::regex(R"((^|\n)setup\s*=\s*"[^"]*")"), "$1setup = \"" + setup + "\"");
+}
+
+class CaptureCheck : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = test::temp_dir("capture-check"); }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // A noisy capture of the true setup (material, seed) in dir_/name.
+  fs::path simulate(const std::string& name, const std::string& material, int seed) {
+    std::ofstream(dir_ / "truth.toml") << setup_toml(truth_);
+    const auto r = test::run_cli("simulate --material " + material + " --setup " + q(dir_ / "truth.toml") +
+                                 " --exposures 0.04,0.16,0.64 --noise default --seed " +
+                                 std::to_string(seed) + " --quiet --out " + q(dir_ / name));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return dir_ / name;
+  }
+
+  SetupValues truth_;
+  fs::path dir_;
+};
+
+TEST_F(CaptureCheck, TheTrueSetupPassesAndAPerturbedOneFailsWithAMessageAndNoOutput) {
+  const fs::path cap = simulate("cap", "munsell-white", 3);
+  const auto ok = test::run_cli("capture check " + q(cap / "manifest.toml") + " --json");
+  ASSERT_EQ(ok.exit_code, 0) << ok.err << ok.out;
+  const nlohmann::json j = nlohmann::json::parse(ok.out);
+  EXPECT_TRUE(j["check"]["passed"].get<bool>());
+  // Each light's lit silhouette and terminator measured (3 lights × 2 edges); with the true setup
+  // they agree within the pixel grid (the simulator samples pixel centres: ±0.5 px of a silhouette
+  // is 0.03° of θ_S at the axis).
+  EXPECT_EQ(j["check"]["measured"].get<int>(), 6) << ok.out;
+  EXPECT_LT(j["check"]["max_abs_error_deg"].get<double>(), 0.1) << ok.out;
+
+  // The camera 20 mm nearer than it is: the silhouette moves by ≈ 30 px.
+  SetupValues wrong = truth_;
+  wrong.distance_mm -= 20.0;
+  std::ofstream(cap / "wrong.toml") << setup_toml(wrong);
+  test::write_text(cap / "wrong_manifest.toml",
+                   replace_setup_line(test::read_text(cap / "manifest.toml"), "wrong.toml"));
+  const auto bad = test::run_cli("capture check " + q(cap / "wrong_manifest.toml"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("the geometry check failed"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("distance_mm"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("--refine-setup"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("calibrate ruler"), std::string::npos) << bad.err;
+  const auto ex = test::run_cli("extract " + q(cap / "wrong_manifest.toml") + " --out " + q(dir_ / "s.csv"));
+  EXPECT_EQ(ex.exit_code, 2) << ex.err;
+  EXPECT_NE(ex.err.find("the geometry check failed"), std::string::npos) << ex.err;
+  EXPECT_FALSE(fs::exists(dir_ / "s.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "s.csv.json"));
+  // With the check off, extract runs.
+  const auto off = test::run_cli("extract " + q(cap / "wrong_manifest.toml") +
+                                 " --geometry-tolerance-deg 0 --quiet --out " + q(dir_ / "s.csv"));
+  EXPECT_EQ(off.exit_code, 0) << off.err;
+
+  // One light's θ_L 2° off: its terminator names it.
+  SetupValues light_off = truth_;
+  light_off.theta_l_deg[1] += 2.0;
+  std::ofstream(cap / "light.toml") << setup_toml(light_off);
+  // (the light keeps its id: the manifest names it)
+  std::string lt = setup_toml(light_off);
+  lt = std::regex_replace(lt, std::regex("id = \"L-28\""), "id = \"L-30\"");
+  std::ofstream(cap / "light.toml") << lt;
+  test::write_text(cap / "light_manifest.toml",
+                   replace_setup_line(test::read_text(cap / "manifest.toml"), "light.toml"));
+  const auto lb = test::run_cli("capture check " + q(cap / "light_manifest.toml"));
+  EXPECT_EQ(lb.exit_code, 2) << lb.err;
+  EXPECT_NE(lb.err.find("light 'L-30' theta_deg"), std::string::npos) << lb.err;
+}
+
+TEST_F(CaptureCheck, RefiningAPerturbedSetupRecoversTheTrueAngles) {
+  const fs::path cap = simulate("cap", "munsell-white", 7);
+  const std::string manifest = test::read_text(cap / "manifest.toml");
+  const auto [c0, c1] = manifest_columns(manifest);
+  // Rows of the sample and the reference strips (rows 13–17 and 22–26 of 40).
+  const int rows[] = {15, 24};
+  std::vector<std::map<int, double>> truth;
+  for (int row : rows) truth.push_back(theta_s_of_row(dir_ / "truth.toml", row, dir_ / "t.csv"));
+  // Perturbations of 20 mm, 1 %, 5 px and 2° (the yaw or a light's θ_L) with random signs; the
+  // seeds are fixed so that a failure can be reproduced.
+  for (unsigned seed : {11u, 12u, 13u}) {
+    std::mt19937 rng(seed);
+    const auto sign = [&] { return std::uniform_int_distribution<int>(0, 1)(rng) ? 1.0 : -1.0; };
+    SetupValues p = truth_;
+    p.distance_mm += 20.0 * sign();
+    p.focal_px *= 1.0 + 0.01 * sign();
+    p.principal_x_px += 5.0 * sign();
+    const int which = std::uniform_int_distribution<int>(0, 3)(rng);  // 0: yaw, else a light
+    std::string toml;
+    if (which == 0) {
+      p.yaw_deg += 2.0 * sign();
+      toml = setup_toml(p);
+    } else {
+      const double t = p.theta_l_deg[static_cast<std::size_t>(which - 1)];
+      p.theta_l_deg[static_cast<std::size_t>(which - 1)] += 2.0 * sign();
+      toml = setup_toml(p);
+      std::ostringstream id;
+      id << "id = \"L" << p.theta_l_deg[static_cast<std::size_t>(which - 1)] << "\"";
+      std::ostringstream true_id;
+      true_id << "id = \"L" << t << "\"";
+      toml = std::regex_replace(toml, std::regex(id.str()), true_id.str());
+    }
+    const std::string name = "p" + std::to_string(seed);
+    fs::create_directories(dir_ / name);
+    std::ofstream(cap / (name + ".toml")) << toml;
+    const fs::path mf = cap / (name + "_manifest.toml");
+    test::write_text(mf, replace_setup_line(manifest, name + ".toml"));
+    const auto before = test::run_cli("capture check " + q(mf));
+    EXPECT_EQ(before.exit_code, 2) << "seed " << seed << ": " << before.err;
+
+    const auto r = test::run_cli("capture check " + q(mf) + " --refine-setup");
+    ASSERT_EQ(r.exit_code, 0) << "seed " << seed << ": " << r.err << r.out;
+    const fs::path refined = cap / (name + ".refined.toml");
+    ASSERT_TRUE(fs::exists(refined)) << r.out;
+    const std::string text = test::read_text(refined);
+    EXPECT_NE(text.find("# Residuals"), std::string::npos) << text;
+    EXPECT_NE(text.find("camera.distance_mm = "), std::string::npos) << text;
+    // The manifest now uses it, the old value kept in a comment.
+    const std::string rewritten = test::read_text(mf);
+    EXPECT_NE(rewritten.find("setup = \"" + name + ".refined.toml\""), std::string::npos) << rewritten;
+    EXPECT_NE(rewritten.find("was: setup = \"" + name + ".toml\""), std::string::npos) << rewritten;
+    double worst = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < std::size(rows); ++i) {
+      const auto g = theta_s_of_row(refined, rows[i], dir_ / "g.csv");
+      for (const auto& [col, ts] : truth[i]) {
+        if (col < c0 || col >= c1) continue;
+        const auto it = g.find(col);
+        ASSERT_NE(it, g.end()) << "seed " << seed << ": column " << col << " misses the refined cylinder";
+        worst = std::max(worst, std::abs(it->second - ts));
+        ++n;
+      }
+    }
+    EXPECT_GT(n, 1000u);
+    EXPECT_LT(worst, 0.2) << "seed " << seed << "\n" << r.out;
+    // The refined manifest passes the check and extracts.
+    const auto again = test::run_cli("capture check " + q(mf) + " --quiet");
+    EXPECT_EQ(again.exit_code, 0) << again.err;
+  }
+}
+
+TEST_F(CaptureCheck, SwappedStripsAreRefusedNamingBothRowRanges) {
+  const fs::path cap = simulate("cap", "gold", 5);
+  std::string text = test::read_text(cap / "manifest.toml");
+  std::smatch s, r;
+  ASSERT_TRUE(std::regex_search(text, s, std::regex(R"(sample_rows\s*=\s*\[[^\]]*\])")));
+  ASSERT_TRUE(std::regex_search(text, r, std::regex(R"(reference_rows\s*=\s*\[[^\]]*\])")));
+  const std::string sample = s.str(), reference = r.str();
+  text = std::regex_replace(text, std::regex(R"(sample_rows\s*=\s*\[[^\]]*\])"), "SAMPLE_ROWS");
+  text = std::regex_replace(text, std::regex(R"(reference_rows\s*=\s*\[[^\]]*\])"), "REFERENCE_ROWS");
+  text = std::regex_replace(text, std::regex("SAMPLE_ROWS"),
+                            "sample_rows" + reference.substr(reference.find(' ')));
+  text = std::regex_replace(text, std::regex("REFERENCE_ROWS"),
+                            "reference_rows" + sample.substr(sample.find(' ')));
+  test::write_text(cap / "swapped.toml", text);
+  // The unswapped capture extracts.
+  const auto good =
+      test::run_cli("extract " + q(cap / "manifest.toml") + " --quiet --out " + q(dir_ / "g.csv"));
+  EXPECT_EQ(good.exit_code, 0) << good.err;
+  const auto bad = test::run_cli("extract " + q(cap / "swapped.toml") + " --out " + q(dir_ / "s.csv"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("the strips look swapped"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("reference rows 13:18"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("sample rows 22:27"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir_ / "s.csv"));
+  const auto chk = test::run_cli("capture check " + q(cap / "swapped.toml"));
+  EXPECT_EQ(chk.exit_code, 2) << chk.err;
+  EXPECT_NE(chk.err.find("the strips look swapped"), std::string::npos) << chk.err;
+}
+
+}  // namespace
+}  // namespace photogonio
