@@ -9,6 +9,7 @@
 #include <map>
 #include <random>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -52,12 +53,16 @@ std::map<int, double> theta_s_of_row(const fs::path& setup, int row, const fs::p
   return m;
 }
 
-// The manifest's usable columns [begin, end).
-std::pair<int, int> manifest_columns(const std::string& text) {
-  std::smatch m;
-  const std::regex re(R"(columns\s*=\s*\[\s*(\d+)\s*,\s*(\d+)\s*\])");
-  EXPECT_TRUE(std::regex_search(text, m, re)) << text;
-  return {std::stoi(m[1]), std::stoi(m[2])};
+// The columns extract finds usable (not flagged outside_usable) for some light of a capture.
+std::set<int> usable_columns(const fs::path& manifest, const fs::path& out) {
+  const auto r = test::run_cli("extract " + q(manifest) + " --quiet --force --out " + q(out));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const CsvTable t = read_csv(out);
+  std::set<int> cols;
+  const std::size_t c = t.column_index("column"), f = t.column_index("flags");
+  for (std::size_t i = 0; i < t.row_count(); ++i)
+    if (t.text(i, f).find("outside_usable") == std::string::npos) cols.insert(static_cast<int>(t.number(i, c)));
+  return cols;
 }
 
 std::string replace_setup_line(const std::string& text, const std::string& setup) {
@@ -120,7 +125,6 @@ TEST_F(CaptureCheck, TheTrueSetupPassesAndAPerturbedOneFailsWithAMessageAndNoOut
   // One light's θ_L 2° off: its terminator names it.
   SetupValues light_off = truth_;
   light_off.theta_l_deg[1] += 2.0;
-  std::ofstream(cap / "light.toml") << setup_toml(light_off);
   // (the light keeps its id: the manifest names it)
   std::string lt = setup_toml(light_off);
   lt = std::regex_replace(lt, std::regex("id = \"L-28\""), "id = \"L-30\"");
@@ -135,7 +139,8 @@ TEST_F(CaptureCheck, TheTrueSetupPassesAndAPerturbedOneFailsWithAMessageAndNoOut
 TEST_F(CaptureCheck, RefiningAPerturbedSetupRecoversTheTrueAngles) {
   const fs::path cap = simulate("cap", "munsell-white", 7);
   const std::string manifest = test::read_text(cap / "manifest.toml");
-  const auto [c0, c1] = manifest_columns(manifest);
+  const std::set<int> usable = usable_columns(cap / "manifest.toml", dir_ / "truth.csv");
+  ASSERT_GT(usable.size(), 1000u);
   // Rows of the sample and the reference strips (rows 13–17 and 22–26 of 40).
   const int rows[] = {15, 24};
   std::vector<std::map<int, double>> truth;
@@ -188,14 +193,14 @@ TEST_F(CaptureCheck, RefiningAPerturbedSetupRecoversTheTrueAngles) {
     for (std::size_t i = 0; i < std::size(rows); ++i) {
       const auto g = theta_s_of_row(refined, rows[i], dir_ / "g.csv");
       for (const auto& [col, ts] : truth[i]) {
-        if (col < c0 || col >= c1) continue;
+        if (!usable.count(col)) continue;
         const auto it = g.find(col);
         ASSERT_NE(it, g.end()) << "seed " << seed << ": column " << col << " misses the refined cylinder";
         worst = std::max(worst, std::abs(it->second - ts));
         ++n;
       }
     }
-    EXPECT_GT(n, 1000u);
+    EXPECT_EQ(n, 2 * usable.size());
     EXPECT_LT(worst, 0.2) << "seed " << seed << "\n" << r.out;
     // The refined manifest passes the check and extracts.
     const auto again = test::run_cli("capture check " + q(mf) + " --quiet");
