@@ -2,7 +2,7 @@
 // true setup passes; a setup 20 mm, 1 %, 5 px and 2° off fails (exit 2, a message naming what
 // is likely wrong, nothing written); `--refine-setup` recovers θ_S within 0.2° of the truth on
 // every usable column from such setups over several perturbation seeds; swapped strips are
-// refused with both row ranges named.
+// refused with both row ranges named; the ruler's ticks join the fit when the manifest has them.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -61,7 +61,8 @@ std::set<int> usable_columns(const fs::path& manifest, const fs::path& out) {
   std::set<int> cols;
   const std::size_t c = t.column_index("column"), f = t.column_index("flags");
   for (std::size_t i = 0; i < t.row_count(); ++i)
-    if (t.text(i, f).find("outside_usable") == std::string::npos) cols.insert(static_cast<int>(t.number(i, c)));
+    if (t.text(i, f).find("outside_usable") == std::string::npos)
+      cols.insert(static_cast<int>(t.number(i, c)));
   return cols;
 }
 
@@ -74,12 +75,13 @@ class CaptureCheck : public ::testing::Test {
   void SetUp() override { dir_ = test::temp_dir("capture-check"); }
   void TearDown() override { fs::remove_all(dir_); }
 
-  // A noisy capture of the true setup (material, seed) in dir_/name.
-  fs::path simulate(const std::string& name, const std::string& material, int seed) {
+  // A noisy capture of the true setup (material, seed, further simulate options) in dir_/name.
+  fs::path simulate(const std::string& name, const std::string& material, int seed,
+                    const std::string& more = "") {
     std::ofstream(dir_ / "truth.toml") << setup_toml(truth_);
     const auto r = test::run_cli("simulate --material " + material + " --setup " + q(dir_ / "truth.toml") +
                                  " --exposures 0.04,0.16,0.64 --noise default --seed " +
-                                 std::to_string(seed) + " --quiet --out " + q(dir_ / name));
+                                 std::to_string(seed) + " --quiet " + more + " --out " + q(dir_ / name));
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return dir_ / name;
   }
@@ -206,6 +208,33 @@ TEST_F(CaptureCheck, RefiningAPerturbedSetupRecoversTheTrueAngles) {
     const auto again = test::run_cli("capture check " + q(mf) + " --quiet");
     EXPECT_EQ(again.exit_code, 0) << again.err;
   }
+}
+
+// With the manifest's [ruler] band the ruler's ticks join the fit, and fit to a few hundredths
+// of a degree (the ruler's own accuracy, docs/geometry.md).
+TEST_F(CaptureCheck, TheRulersTicksJoinTheRefinement) {
+  const fs::path cap = simulate("cap", "munsell-white", 4, "--ruler");
+  SetupValues p = truth_;
+  p.distance_mm += 20.0;
+  p.focal_px *= 1.01;
+  p.principal_x_px += 5.0;
+  p.yaw_deg += 2.0;
+  std::ofstream(cap / "p.toml") << setup_toml(p);
+  test::write_text(cap / "p_manifest.toml",
+                   replace_setup_line(test::read_text(cap / "manifest.toml"), "p.toml"));
+  const auto r = test::run_cli("capture check " + q(cap / "p_manifest.toml") + " --refine-setup --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  bool ruler = false;
+  for (const auto& g : j["refinement"]["residuals"])
+    if (g["group"] == "ruler") {
+      ruler = true;
+      EXPECT_GE(g["count"].get<int>(), 10);
+      EXPECT_LT(g["rms_after"].get<double>(), 0.1);  // the ruler's own accuracy is 0.02°
+    }
+  EXPECT_TRUE(ruler) << r.out;
+  EXPECT_TRUE(j["refined_check"]["passed"].get<bool>());
+  EXPECT_NE(test::read_text(cap / "p.refined.toml").find("angular ruler's ticks"), std::string::npos);
 }
 
 TEST_F(CaptureCheck, SwappedStripsAreRefusedNamingBothRowRanges) {

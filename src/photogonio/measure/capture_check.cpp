@@ -7,6 +7,8 @@
 #include "photogonio/core/csv.h"
 #include "photogonio/core/error.h"
 #include "photogonio/core/output.h"
+#include "photogonio/geometry/ruler.h"
+#include "photogonio/imaging/hdr.h"
 
 namespace photogonio::measure {
 namespace fs = std::filesystem;
@@ -33,6 +35,49 @@ std::optional<std::string> point_manifest_setup(const std::string& text, const s
   return out.str();
 }
 
+namespace {
+
+// The angular ruler's ticks in the first light's merged ruler band (the manifest's [ruler]).
+std::optional<RulerObservation> ruler_ticks(const Manifest& m, int chunk_rows) {
+  if (!m.ruler || m.lights.empty()) return std::nullopt;
+  const LightCapture& cap = m.lights.front();
+  std::vector<imaging::BracketFile> files;
+  for (std::size_t k = 0; k < cap.images.size(); ++k) {
+    const auto& im = cap.images[k];
+    files.push_back({im.file, im.exposure_s, im.dark, m.path.string(), im.line,
+                     "lights[" + cap.id + "].images[" + std::to_string(k) + "].dark"});
+  }
+  imaging::HdrOptions h;
+  h.noise.gain_e_per_dn = m.sensor.gain_e_per_dn;
+  h.noise.read_noise_dn = m.sensor.read_noise_dn;
+  h.saturation_fraction = m.sensor.saturation_fraction;
+  h.saturation_dn = m.sensor.saturation_dn;
+  h.underexposed_dn = m.sensor.underexposed_dn;
+  imaging::ReadOptions read;
+  read.row_begin = m.ruler->rows.begin;
+  read.row_end = m.ruler->rows.end;
+  const imaging::HdrResult hdr = imaging::merge_linear_files(files, h, read, chunk_rows);
+  const imaging::Image& im = hdr.radiance;
+  Eigen::ArrayXXd grey(im.height, im.width);
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      double sum = 0.0;
+      for (int c = 0; c < im.channels; ++c) sum += im.at(x, y, c);
+      grey(y, x) = sum / im.channels;
+    }
+  RulerObservation o;
+  try {
+    o.found = geometry::find_ticks(grey, 0, im.height);
+  } catch (const InputError&) {
+    return std::nullopt;  // no ticks in this light's picture: the ruler is left out
+  }
+  o.tick_theta_s_deg = m.ruler->spec.tick_theta_s_deg;
+  o.row_px = 0.5 * (m.ruler->rows.begin + m.ruler->rows.end - 1);
+  return o;
+}
+
+}  // namespace
+
 CaptureCheckResult capture_check(const fs::path& manifest_path, const CaptureCheckOptions& o) {
   const Manifest m = load_manifest(manifest_path);
   CaptureCheckResult r;
@@ -52,7 +97,8 @@ CaptureCheckResult capture_check(const fs::path& manifest_path, const CaptureChe
   r.json = {
       {"manifest", m.path.string()}, {"setup", m.setup_source}, {"check", geometry_check_json(r.check)}};
   if (o.refine_setup) {
-    r.refinement = refine_setup(m, rows);
+    const std::optional<RulerObservation> ruler = ruler_ticks(m, o.chunk_rows);
+    r.refinement = refine_setup(m, rows, {}, ruler ? &*ruler : nullptr);
     Manifest refined = m;
     refined.setup = r.refinement->refined;
     refined.setup_source = out.string();

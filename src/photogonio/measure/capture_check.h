@@ -1,7 +1,8 @@
 #pragma once
 // `photogonio capture check MANIFEST.toml [--refine-setup]`: the geometry check of a capture
 // (geometry_check.h) on every light's merged strip rows and, on request, the setup refined from
-// the pictures (refine_setup.h) written as SETUP.refined.toml beside the manifest, whose
+// the pictures (refine_setup.h; with the angular ruler's ticks from the first light's merged
+// ruler band when the manifest has a [ruler] table) written as SETUP.refined.toml beside the manifest, whose
 // `setup =` line is then pointed at it (the previous value kept in a comment on that line).
 #include <filesystem>
 #include <optional>

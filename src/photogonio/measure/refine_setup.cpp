@@ -48,6 +48,7 @@ struct RefineProblem {
   std::vector<EdgeObs> edges;
   std::vector<ProfileObs> profiles;
   std::vector<geometry::TickMatch> ticks;
+  double ruler_row_px = 0.0;
   double sigma_edge_px = 0.3, sigma_profile = 0.01, sigma_ruler_deg = 0.02;
   double prior = 1e-3;
 
@@ -121,7 +122,7 @@ struct RefineProblem {
       }
     }
     for (const auto& t : ticks) {
-      const auto m = geometry::theta_s_at_deg(s, t.column_px, row_px);
+      const auto m = geometry::theta_s_at_deg(s, t.column_px, ruler_row_px);
       f[k++] = m ? *m - t.theta_s_true_deg : 90.0;
     }
   }
@@ -301,6 +302,7 @@ SetupRefinement refine_setup(const Manifest& m, const std::vector<LightStripRows
   group_rms(pr, r0, &e0, &p0, &t0);
   x = refine_solve(pr, x, &out);
   if (ruler && !ruler->found.empty()) {
+    pr.ruler_row_px = ruler->row_px;
     try {
       pr.ticks =
           geometry::compare_ruler(pr.apply(x), ruler->found, ruler->tick_theta_s_deg, ruler->row_px).ticks;
@@ -424,7 +426,8 @@ std::string format_refinement(const SetupRefinement& r) {
 std::string refined_setup_toml(const SetupRefinement& r, const std::string& origin) {
   std::ostringstream s;
   s << "# Refined from the pictures by " << origin << "\n"
-    << "# (least squares on the cylinder's edges and the reference strip's profile; docs/geometry.md).\n"
+    << "# (least squares on the cylinder's edges, the reference strip's profile"
+    << (r.residuals.size() > 2 ? " and the angular ruler's ticks" : "") << "; docs/measure.md).\n"
     << "# " << r.status << ", " << r.iterations << " iterations. Standard uncertainties:\n";
   for (const RefinedParameter& p : r.parameters) {
     s << "#   " << p.name << " = " << refine_number(p.after);
