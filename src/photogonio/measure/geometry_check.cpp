@@ -38,6 +38,7 @@ GeometryCheck check_geometry(const Manifest& m, const std::vector<LightStripRows
                              const GeometryCheckOptions& o) {
   GeometryCheck g;
   g.tolerance_deg = o.tolerance_deg;
+  g.min_error_px = o.min_error_px;
   g.row_px = centre_row(m.reference_rows);
   if (m.reference.kind != ReferenceKind::kWhiteOnCylinder) return g;  // no white on the cylinder
   for (const LightStripRows& r : rows) {
@@ -86,11 +87,12 @@ GeometryCheck check_geometry(const Manifest& m, const std::vector<LightStripRows
     ++g.measured;
     g.max_abs_error_deg = std::max(g.max_abs_error_deg, std::abs(e.error_deg));
   }
-  g.passed = !(o.tolerance_deg > 0.0) || g.max_abs_error_deg <= o.tolerance_deg;
+  g.passed = true;
+  for (const EdgeCheck& e : g.edges) g.passed = g.passed && !g.off(e);
   if (g.passed) return g;
 
   // Which setup values are likely wrong.
-  const auto bad = [&](const EdgeCheck& e) { return e.measured && std::abs(e.error_deg) > o.tolerance_deg; };
+  const auto bad = [&](const EdgeCheck& e) { return g.off(e); };
   bool silhouette_bad = false;
   double shift_sum = 0.0, widen_sum = 0.0;
   int both = 0;
@@ -150,9 +152,10 @@ void require_geometry(const Manifest& m, const GeometryCheck& g) {
   if (g.passed) return;
   std::ostringstream s;
   s << "the geometry check failed: the cylinder's edges in the pictures disagree with the setup by up to "
-    << deg(g.max_abs_error_deg) << "° of θ_S (tolerance " << deg(g.tolerance_deg) << "°):";
+    << deg(g.max_abs_error_deg) << "° of θ_S (tolerance " << deg(g.tolerance_deg) << "° and "
+    << deg(g.min_error_px) << " px):";
   for (const EdgeCheck& e : g.edges)
-    if (e.measured && std::abs(e.error_deg) > g.tolerance_deg)
+    if (g.off(e))
       s << " light '" << e.light_id << "' " << e.edge << " at column " << deg(e.measured_column_px)
         << ", predicted " << deg(e.predicted_column_px) << " (" << deg(e.error_deg) << "°);";
   s << " likely wrong:";
@@ -216,7 +219,8 @@ void check_strips_not_swapped(const Manifest& m, const std::vector<LightStripRow
 
 std::string format_geometry_check(const GeometryCheck& g) {
   std::ostringstream s;
-  s << "geometry check at row " << deg(g.row_px) << " (tolerance " << deg(g.tolerance_deg) << "° of θ_S):\n";
+  s << "geometry check at row " << deg(g.row_px) << " (tolerance " << deg(g.tolerance_deg) << "° of θ_S and "
+    << deg(g.min_error_px) << " px):\n";
   for (const EdgeCheck& e : g.edges) {
     s << "  light " << e.light_id << "  " << e.edge << ": predicted column " << deg(e.predicted_column_px);
     if (e.measured)

@@ -4,6 +4,7 @@
 // in degrees of θ_S; and the swapped-strips check: the reference strip must have a diffuse
 // white's column profile, ∝ cos θ_i / |PL|² ([PaperVI, Eq 2–3]). extract, `capture check` and
 // `capture init` run them on every light's merged strip rows (strip_rows.h).
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,9 @@ struct GeometryCheckOptions {
   // An edge whose measured column is off the setup's by more than this many degrees of θ_S fails
   // the check; 0 turns the check off.
   double tolerance_deg = 0.5;
+  // ... and by more than this many pixels: a picture places an edge to about a pixel (point
+  // sampling, blur), which on a coarse picture is more than the tolerance in θ_S.
+  double min_error_px = 1.0;
 };
 
 struct EdgeCheck {
@@ -41,8 +45,15 @@ struct GeometryCheck {
   std::vector<EdgeCheck> edges;
   std::size_t measured = 0;
   double max_abs_error_deg = 0.0;     // over the measured edges
-  bool passed = true;                 // every measured edge within the tolerance (or none measured)
+  double min_error_px = 1.0;
+  bool passed = true;  // no measured edge off by more than both the tolerance and min_error_px
   std::vector<std::string> suspects;  // the setup values that are likely wrong (words)
+
+  // Off by more than the tolerance in θ_S and min_error_px in columns.
+  bool off(const EdgeCheck& e) const {
+    return tolerance_deg > 0.0 && e.measured && std::abs(e.error_deg) > tolerance_deg &&
+           std::abs(e.error_px) > min_error_px;
+  }
 };
 
 GeometryCheck check_geometry(const Manifest& manifest, const std::vector<LightStripRows>& rows,
