@@ -44,9 +44,9 @@ struct GeometryCheck {
   double row_px = 0.0;  // the reference strip's centre row, where the edges are predicted
   std::vector<EdgeCheck> edges;
   std::size_t measured = 0;
-  double max_abs_error_deg = 0.0;     // over the measured edges
+  double max_abs_error_deg = 0.0;  // over the measured edges
   double min_error_px = 1.0;
-  bool passed = true;  // no measured edge off by more than both the tolerance and min_error_px
+  bool passed = true;                 // no measured edge off by more than both the tolerance and min_error_px
   std::vector<std::string> suspects;  // the setup values that are likely wrong (words)
 
   // Off by more than the tolerance in θ_S and min_error_px in columns.
