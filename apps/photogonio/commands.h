@@ -8,6 +8,7 @@ void register_brdf(Registry& r);
 void register_calibrate_colour(Registry& r);
 void register_calibrate_geometry(Registry& r);
 void register_capture_init(Registry& r);
+void register_capture_check(Registry& r);
 void register_colour(Registry& r);
 void register_compare(Registry& r);
 void register_demo(Registry& r);
