@@ -20,6 +20,8 @@ struct CaptureInitArgs {
   cli::CommonOptions common;
   std::vector<std::string> photos, darks;
   std::string setup, lights_from = "name", reference = "auto", reference_factor, preview;
+  bool refine_setup = false;
+  double tolerance_deg = 0.5;
 };
 
 const photogonio::cli::CommandSpec capture_init_command{
@@ -42,6 +44,13 @@ const photogonio::cli::CommandSpec capture_init_command{
       cmd.add_option("--reference-factor", a->reference_factor,
                      "the reference white's radiance factor: a number (0.9) or a spectrum CSV");
       cmd.add_option("--preview", a->preview, "also write a PNG contact sheet of what was detected");
+      cmd.add_flag("--refine-setup", a->refine_setup,
+                   "fit the camera distance, focal length, principal point x, yaw and each light's theta_L "
+                   "to the pictures; write SETUP.refined.toml beside the manifest, which then uses it");
+      cmd.add_option("--geometry-tolerance-deg", a->tolerance_deg,
+                     "largest disagreement of an edge with the setup, in degrees of theta_S (0: no check)")
+          .capture_default_str()
+          .at_least(0);
       cli::add_force_option(cmd, a->common);
       cli::add_json_option(cmd, a->common);
       cmd.callback([a] {
@@ -61,6 +70,9 @@ const photogonio::cli::CommandSpec capture_init_command{
         o.manifest = out;
         o.reference = parse_enum<measure::ReferenceSide>(a->reference, "--reference");
         o.reference_factor = a->reference_factor;
+        o.geometry.tolerance_deg = a->tolerance_deg;
+        o.refine_setup = a->refine_setup;
+        o.command = cli::invocation();
         const measure::CaptureInitResult r = measure::capture_init(o);
 
         std::vector<fs::path> inputs{o.setup};
@@ -69,14 +81,17 @@ const photogonio::cli::CommandSpec capture_init_command{
           for (const auto& im : l.images) inputs.push_back(im.file);
         for (const auto& d : r.scan.darks) inputs.push_back(d.file);
         check_output_path(out, {a->common.force, inputs});
+        if (!r.refined_setup.empty()) check_output_path(r.refined_setup, {a->common.force, inputs});
         if (!a->preview.empty()) {
           check_output_path(a->preview, {a->common.force, inputs});
           imaging::write_image8(a->preview, measure::capture_preview(r));
         }
         try {
+          if (!r.refined_setup.empty()) write_text_atomic(r.refined_setup, r.refined_setup_text);
           write_text_atomic(out, r.manifest_text);
         } catch (...) {
           if (!a->preview.empty()) fs::remove(a->preview);
+          if (!r.refined_setup.empty()) fs::remove(r.refined_setup);
           throw;
         }
         if (a->common.json) {
@@ -90,6 +105,10 @@ const photogonio::cli::CommandSpec capture_init_command{
                     << r.reference_rows.begin << ", " << r.reference_rows.end << ") ("
                     << (r.reference_below ? "below" : "above") << "), columns [" << r.column_begin << ", "
                     << r.column_end << ")\n";
+          std::cout << measure::format_geometry_check(r.refined_check ? *r.refined_check : r.geometry);
+          if (!r.refined_setup.empty())
+            std::cout << measure::format_refinement(*r.refinement) << "wrote " << r.refined_setup.string()
+                      << " (the manifest's setup)\n";
           for (const auto& w : r.warnings) std::cout << "warning: " << w << "\n";
           if (!a->preview.empty()) std::cout << "wrote " << a->preview << "\n";
         }

@@ -266,5 +266,52 @@ TEST_F(CaptureCheck, SwappedStripsAreRefusedNamingBothRowRanges) {
   EXPECT_NE(chk.err.find("the strips look swapped"), std::string::npos) << chk.err;
 }
 
+// `capture init` runs the same check on the manifest it finds: with a setup 20 mm, 1 %, 5 px and
+// 2° off it refuses (exit 2, nothing written); with --refine-setup it writes SETUP.refined.toml
+// beside the manifest, the manifest uses it, and θ_S is within 0.2° of the truth on every usable
+// column of the sample strip's centre row.
+TEST_F(CaptureCheck, CaptureInitRefusesAPerturbedSetupAndRefinesItOnRequest) {
+  const fs::path cap = simulate("cap", "gold", 9);
+  const std::set<int> usable = usable_columns(cap / "manifest.toml", dir_ / "truth.csv");
+  ASSERT_GT(usable.size(), 1000u);
+  SetupValues p = truth_;
+  p.distance_mm -= 20.0;
+  p.focal_px *= 0.99;
+  p.principal_x_px -= 5.0;
+  p.yaw_deg -= 2.0;
+  fs::create_directories(dir_ / "init");
+  std::ofstream(dir_ / "init" / "p.toml") << setup_toml(p);
+  const std::string common = "capture init " + q(cap) + " --setup " + q(dir_ / "init" / "p.toml") +
+                             " --reference-factor 0.9 --out " + q(dir_ / "init" / "manifest.toml");
+  const auto bad = test::run_cli(common);
+  EXPECT_EQ(bad.exit_code, 2) << bad.err << bad.out;
+  EXPECT_NE(bad.err.find("the geometry check failed"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("--refine-setup"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir_ / "init" / "manifest.toml"));
+  EXPECT_FALSE(fs::exists(dir_ / "init" / "p.refined.toml"));
+
+  const auto r = test::run_cli(common + " --refine-setup");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const fs::path refined = dir_ / "init" / "p.refined.toml";
+  ASSERT_TRUE(fs::exists(refined)) << r.out;
+  const std::string manifest = test::read_text(dir_ / "init" / "manifest.toml");
+  EXPECT_NE(manifest.find("setup = \"p.refined.toml\""), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("geometry check with the refined setup:"), std::string::npos) << manifest;
+  const auto truth = theta_s_of_row(dir_ / "truth.toml", 15, dir_ / "t.csv");
+  const auto got = theta_s_of_row(refined, 15, dir_ / "g.csv");
+  double worst = 0.0;
+  for (const auto& [col, ts] : truth) {
+    if (!usable.count(col)) continue;
+    const auto it = got.find(col);
+    ASSERT_NE(it, got.end()) << "column " << col << " misses the refined cylinder";
+    worst = std::max(worst, std::abs(it->second - ts));
+  }
+  EXPECT_LT(worst, 0.2) << r.out;
+  // The manifest written passes the check and extracts.
+  const auto ex = test::run_cli("extract " + q(dir_ / "init" / "manifest.toml") + " --quiet --out " +
+                                q(dir_ / "init" / "s.csv"));
+  EXPECT_EQ(ex.exit_code, 0) << ex.err;
+}
+
 }  // namespace
 }  // namespace photogonio

@@ -112,6 +112,24 @@ TEST(CaptureCycles, StripsAndBetaOfACyclesCaptureMatchTheClosedForm) {
   EXPECT_GE(j["reference_rows"][0].get<int>(), 16);
   EXPECT_LE(j["reference_rows"][1].get<int>(), 32);
   EXPECT_EQ(j["reference"], "below");
+  // The geometry check on the renderer's pictures: each light's lit silhouette and every
+  // terminator the check measures (L-20's, at θ_S = 70°, lies within 10 px of the right silhouette
+  // on this small sensor, where a terminator cannot be told from the silhouette and is left out)
+  // measured and within the check's tolerance (0.5° of θ_S) of the true setup's prediction.
+  EXPECT_TRUE(j["geometry_check"]["passed"].get<bool>()) << r.out;
+  EXPECT_EQ(j["geometry_check"]["measured"].get<int>(), 3) << r.out;
+  for (const auto& e : j["geometry_check"]["edges"]) EXPECT_TRUE(e["measured"].get<bool>()) << e.dump();
+  EXPECT_LT(j["geometry_check"]["max_abs_error_deg"].get<double>(), 0.5) << r.out;
+  // A camera 20 mm off is caught on the same pictures: exit 2, no manifest.
+  std::string wrong = read_text(dir / "setup.toml");
+  wrong.replace(wrong.find("distance_mm = 630.0"), 19, "distance_mm = 610.0");
+  write_text(dir / "wrong.toml", wrong);
+  const auto bad =
+      run_cli("capture init " + q(dir / "photos") + " --setup " + q(dir / "wrong.toml") + " --lights-from " +
+              q(dir / "lights.csv") + " --reference-factor 0.9 --out " + q(dir / "wrong_manifest.toml"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("the geometry check failed"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "wrong_manifest.toml"));
 
   r = run_cli("extract " + q(dir / "manifest.toml") + " --quiet --out " + q(dir / "samples.csv"));
   ASSERT_EQ(r.exit_code, 0) << r.err;

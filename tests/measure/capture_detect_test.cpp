@@ -6,7 +6,6 @@
 #include "photogonio/geometry/batch_geometry.h"
 #include "photogonio/geometry/setup.h"
 #include "photogonio/measure/capture_scan.h"
-#include "photogonio/measure/edge_columns.h"
 #include "photogonio/measure/strip_detect.h"
 
 namespace photogonio::measure {
@@ -107,25 +106,5 @@ TEST(StripDetect, OneBandIsNotTwoStrips) {
 // silhouette is a step from 0, so the half-height crossing is half a pixel from the last column
 // on the cylinder, as the prediction says; the terminator's extrapolated ramp meets zero within
 // a pixel of the first unlit column.
-TEST(EdgeColumns, FindTheSetupsEdgesOnARenderedWhite) {
-  geometry::Setup s = geometry::default_setup({-30.0});
-  s.camera.width_px = 1200;
-  s.camera.focal_px = 3000.0;
-  s.camera.principal_x_px = 599.5;
-  const double row = s.camera.principal_y_px + 5.0;
-  const geometry::RowGeometry g = geometry::row_geometry(s, row);
-  std::vector<float> profile(g.size(), 0.0f);
-  for (std::size_t k = 0; k < g.size(); ++k)
-    profile[k] = static_cast<float>(1e9 * g.light[0].irradiance_rel[k]);
-  const EdgeColumns e = simple_edge_columns(s, "L-30", row, profile);
-  ASSERT_TRUE(std::isfinite(e.silhouette_measured));
-  ASSERT_TRUE(std::isfinite(e.terminator_measured));
-  EXPECT_NEAR(e.silhouette_measured, e.silhouette_predicted, 0.5);
-  EXPECT_NEAR(e.terminator_measured, e.terminator_predicted, 1.0);
-  // θ_L = −30°: the light is image-left, so is the lit silhouette; the terminator right of centre.
-  EXPECT_LT(e.silhouette_predicted, s.camera.principal_x_px);
-  EXPECT_GT(e.terminator_predicted, s.camera.principal_x_px);
-}
-
 }  // namespace
 }  // namespace photogonio::measure

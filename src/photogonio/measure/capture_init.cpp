@@ -12,6 +12,7 @@
 #include "photogonio/geometry/usable_region.h"
 #include "photogonio/imaging/image_io.h"
 #include "photogonio/measure/manifest_writer.h"
+#include "photogonio/measure/strip_rows.h"
 
 namespace photogonio::measure {
 
@@ -206,6 +207,11 @@ nlohmann::json CaptureInitResult::summary() const {
           {"reference_decided_by", reference_decided_by},
           {"usable_region", {usable_first, usable_end}},
           {"lights", lights_j},
+          {"geometry_check", geometry_check_json(geometry)},
+          {"refinement", refinement ? refinement_json(*refinement) : nlohmann::json(nullptr)},
+          {"refined_check", refined_check ? geometry_check_json(*refined_check) : nlohmann::json(nullptr)},
+          {"refined_setup",
+           refined_setup.empty() ? nlohmann::json(nullptr) : nlohmann::json(refined_setup.string())},
           {"warnings", warnings}};
 }
 
@@ -383,13 +389,9 @@ CaptureInitResult capture_init(const CaptureInitOptions& o) {
         std::to_string(r.usable_end - r.usable_first) +
         " columns have both strips lit and unsaturated in every light: add shorter exposures?");
 
-  // 6. Edges, by the simple measurement, on the reference strip of each light's best image.
-  for (auto& d : r.lights) {
-    d.reference_profile = r.reference_below ? d.below_profile : d.above_profile;
-    d.edges = simple_edge_columns(setup, d.id, centre_of(r.reference_rows), d.reference_profile);
-  }
+  for (auto& d : r.lights) d.reference_profile = r.reference_below ? d.below_profile : d.above_profile;
 
-  // 7. The manifest.
+  // 6. The manifest.
   ManifestDraft m;
   m.setup = o.setup;
   m.sample_rows = r.sample_rows;
@@ -467,26 +469,71 @@ CaptureInitResult capture_init(const CaptureInitOptions& o) {
                 " % / " + fmt(100.0 * d.residual_below) + " %; " + std::to_string(d.good_columns) +
                 " good columns");
   }
-  // The geometry check's figures (the silhouette and terminator against the setup, in degrees of
-  // θ_S) take this section's place when the geometry check runs; until then the simple edge
-  // measurement of the preview is reported here.
-  c.push_back("  edges (simple measurement on the reference strip; columns, measured - predicted):");
-  for (const auto& d : r.lights) {
-    auto diff = [](double m, double p) {
-      return std::isfinite(m) && std::isfinite(p) ? fmt(m - p, 2) + " px" : std::string("not seen");
-    };
-    c.push_back("    " + d.id + ": lit silhouette " +
-                diff(d.edges.silhouette_measured, d.edges.silhouette_predicted) + ", terminator " +
-                diff(d.edges.terminator_measured, d.edges.terminator_predicted));
-  }
   if (!r.warnings.empty()) {
     c.push_back("");
     c.push_back("Warnings:");
     for (const auto& w : r.warnings) c.push_back("  " + w);
   }
-  r.manifest_text = manifest_text(m, o.manifest.parent_path());
   // What is written must load as any manifest does.
-  (void)parse_manifest(r.manifest_text, o.manifest);
+  const Manifest found = parse_manifest(manifest_text(m, o.manifest.parent_path()), o.manifest);
+
+  // 7. The geometry check on every light's merged strips, as extract will run it; with
+  // refine_setup, the setup fitted to the pictures.
+  const std::vector<LightStripRows> strip_rows = read_strip_rows(found);
+  check_strips_not_swapped(found, strip_rows);
+  r.geometry = check_geometry(found, strip_rows, o.geometry);
+  const GeometryCheck* final_check = &r.geometry;
+  if (o.refine_setup) {
+    r.refinement = refine_setup(found, strip_rows);
+    Manifest refined = found;
+    refined.setup = r.refinement->refined;
+    r.refined_check = check_geometry(refined, strip_rows, o.geometry);
+    if (!r.refined_check->passed)
+      throw InputError(o.setup.string(), 0, "",
+                       "the setup refined from the pictures still disagrees with them by " +
+                           format_number(r.refined_check->max_abs_error_deg) + "° of θ_S (tolerance " +
+                           format_number(o.geometry.tolerance_deg) + "°): nothing was written. " +
+                           format_refinement(*r.refinement) +
+                           "Measure the setup again, or calibrate it with `photogonio calibrate ruler`");
+    r.refined_setup = o.manifest.parent_path() / (o.setup.stem().string() + ".refined.toml");
+    r.refined_setup_text = refined_setup_toml(
+        *r.refinement, o.command.empty() ? "photogonio capture init --refine-setup" : o.command);
+    m.setup = r.refined_setup;
+    final_check = &*r.refined_check;
+  } else {
+    require_geometry(found, r.geometry);
+  }
+  for (auto& d : r.lights)
+    for (const EdgeCheck& e : final_check->edges) {
+      if (e.light_id != d.id) continue;
+      const double measured = e.measured ? e.measured_column_px : std::numeric_limits<double>::quiet_NaN();
+      if (e.edge == "terminator") {
+        d.edges.terminator_predicted = e.predicted_column_px;
+        d.edges.terminator_measured = measured;
+      } else if (e.measured || !std::isfinite(d.edges.silhouette_predicted)) {
+        d.edges.silhouette_predicted = e.predicted_column_px;
+        d.edges.silhouette_measured = measured;
+      }
+    }
+
+  // The geometry check's figures join the comment block (before the warnings).
+  std::vector<std::string> figures;
+  auto add_lines = [&](const std::string& heading, const std::string& text) {
+    figures.push_back(heading);
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+      if (!line.empty()) figures.push_back("    " + line);
+  };
+  add_lines("  geometry check with " + o.setup.filename().string() + ":", format_geometry_check(r.geometry));
+  if (r.refinement) {
+    add_lines("  setup refined from the pictures (" + r.refined_setup.filename().string() + "):",
+              format_refinement(*r.refinement));
+    add_lines("  geometry check with the refined setup:", format_geometry_check(*r.refined_check));
+  }
+  const auto warnings_at =
+      std::find(c.begin(), c.end(), std::string("Warnings:")) - (r.warnings.empty() ? 0 : 1);
+  c.insert(r.warnings.empty() ? c.end() : warnings_at, figures.begin(), figures.end());
+  r.manifest_text = manifest_text(m, o.manifest.parent_path());
   return r;
 }
 

@@ -9,6 +9,7 @@
 // ordinary manifest's text with a comment block saying what was found and how well; it loads
 // with load_manifest.
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,8 +18,9 @@
 
 #include "photogonio/imaging/image.h"
 #include "photogonio/measure/capture_scan.h"
-#include "photogonio/measure/edge_columns.h"
+#include "photogonio/measure/geometry_check.h"
 #include "photogonio/measure/manifest.h"
+#include "photogonio/measure/refine_setup.h"
 #include "photogonio/measure/strip_detect.h"
 
 namespace photogonio::measure {
@@ -45,6 +47,22 @@ struct CaptureInitOptions {
   // usable region's pixels saturated.
   double max_saturated_fraction = 0.02;
   SensorSettings sensor;  // saturation_fraction and underexposed_dn of the column check
+  // The geometry check on the manifest found (geometry_check.h): a failure is an InputError
+  // unless refine_setup, which fits the setup to the pictures (refine_setup.h) and points the
+  // manifest at SETUP.refined.toml beside it.
+  GeometryCheckOptions geometry;
+  bool refine_setup = false;
+  std::string command;  // recorded in the refined setup's comments
+};
+
+// The lit silhouette's and the terminator's columns in one light's image, as the geometry check
+// measured them, beside the setup's prediction (a tangent ray; cos θ_i = 0); NaN when not found
+// or not in the picture. The preview draws them.
+struct EdgeColumns {
+  double silhouette_predicted = std::numeric_limits<double>::quiet_NaN();  // the lit side's
+  double silhouette_measured = std::numeric_limits<double>::quiet_NaN();
+  double terminator_predicted = std::numeric_limits<double>::quiet_NaN();
+  double terminator_measured = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct LightDetection {
@@ -80,7 +98,12 @@ struct CaptureInitResult {
   int cylinder_first = 0, cylinder_end = 0;  // the columns whose ray meets the cylinder (centre row)
   int column_begin = 0, column_end = 0;      // the columns written
   std::vector<std::string> warnings;         // also in the comment block
-  nlohmann::json summary() const;            // what --json prints
+  GeometryCheck geometry;                    // with the given setup
+  std::optional<SetupRefinement> refinement;
+  std::optional<GeometryCheck> refined_check;  // with the refined setup
+  std::filesystem::path refined_setup;         // where SETUP.refined.toml is to be written (empty: none)
+  std::string refined_setup_text;
+  nlohmann::json summary() const;  // what --json prints
 };
 
 // Throws InputError (bad input: no exposure time, an image of no light, a light without images,

@@ -128,7 +128,7 @@ imaging::Image capture_preview(const CaptureInitResult& r, const PreviewOptions&
   swatch(6, 22, kSample, "sample rows " + band_label(r.sample_rows));
   swatch(250, 22, kReference, "reference rows " + band_label(r.reference_rows));
   swatch(520, 22, kColumns, "columns " + band_label({r.column_begin, r.column_end}));
-  swatch(6, 48, kMeasured, "measured silhouette / terminator (simple)");
+  swatch(6, 48, kMeasured, "measured silhouette / terminator");
   swatch(400, 48, kPredicted, "predicted by the setup", true);
 
   int height = legend.rows;
