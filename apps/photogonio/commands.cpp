@@ -17,6 +17,7 @@ Registry all_commands() {
   register_brdf(r);
   register_calibrate_colour(r);
   register_calibrate_geometry(r);
+  register_calibrate_response(r);
   register_colour(r);
   register_compare(r);
   register_demo(r);

@@ -7,6 +7,7 @@ namespace photogonio::cli {
 void register_brdf(Registry& r);
 void register_calibrate_colour(Registry& r);
 void register_calibrate_geometry(Registry& r);
+void register_calibrate_response(Registry& r);
 void register_colour(Registry& r);
 void register_compare(Registry& r);
 void register_demo(Registry& r);

@@ -18,6 +18,7 @@ struct ExtractArgs {
   cli::CommonOptions common;
   std::string manifest;
   int stride = 0;
+  int min_usable_samples = 0;
   bool brdf = false;
 };
 
@@ -29,6 +30,9 @@ const photogonio::cli::CommandSpec extract_command{
       cli::add_out_option(cmd, a->common, "the SampleTable CSV to write (its sidecar is OUT.json)");
       cmd.add_option("--stride", a->stride, "column stride (default: the manifest's column_stride)")
           .at_least(0);
+      cmd.add_option("--min-usable-samples", a->min_usable_samples,
+                     "a light with fewer usable samples is an error (default: the manifest's "
+                     "min_usable_samples, else 20)");
       cmd.add_flag("--brdf", a->brdf, "write f_r = β/π (1/sr) instead of the radiance factor β");
       cli::add_force_option(cmd, a->common);
       cli::add_quiet_option(cmd, a->common);
@@ -42,6 +46,9 @@ const photogonio::cli::CommandSpec extract_command{
         if (a->stride < 0) throw InputError("--stride", 0, "", "must be a positive integer");
         measure::ExtractOptions opt;
         opt.column_stride = a->stride;
+        if (a->min_usable_samples < 0)
+          throw InputError("--min-usable-samples", 0, "", "must be a positive integer");
+        opt.min_usable_samples = a->min_usable_samples;
         opt.quantity = a->brdf ? "brdf" : "radiance_factor";
         measure::ExtractSummary s;
         measure::SampleTable t = measure::extract(m, opt, &s);

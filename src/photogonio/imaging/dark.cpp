@@ -57,7 +57,9 @@ std::vector<std::uint8_t> exposure_mask(const Image& image, const MaskOptions& o
   const double sat =
       std::isfinite(options.saturation_dn) ? options.saturation_dn : image.meta.saturation_dn();
   if (!std::isfinite(sat))
-    throw InputError(image.meta.source, 0, "white_level", "the saturation level is unknown; state it");
+    throw InputError(image.meta.source, 0, "sensor.saturation_dn",
+                     "the saturation level is unknown (the file records none, as float images do); "
+                     "state it as [sensor] saturation_dn");
   const float sat_threshold = static_cast<float>(options.saturation_fraction * sat);
   const float floor = static_cast<float>(options.underexposed_dn);
   std::vector<std::uint8_t> mask(image.data.size(), 0);

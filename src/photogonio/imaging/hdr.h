@@ -93,6 +93,9 @@ struct BracketFile {
   std::string origin_file;
   long origin_line = 0;
   std::string origin_field;
+  // The white level in file codes; NaN: the file's, or, when it states none (a plain 16-bit
+  // TIFF), the pile-up at the top of its histogram (white_level.h), else its full scale.
+  double white_level_dn = std::numeric_limits<double>::quiet_NaN();
 };
 HdrResult merge_linear_files(const std::vector<BracketFile>& files, const HdrOptions& options = {},
                              const ReadOptions& read = {}, int chunk_rows = 256);

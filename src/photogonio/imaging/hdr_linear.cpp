@@ -10,6 +10,8 @@
 #include "photogonio/imaging/dark.h"
 #include "photogonio/imaging/hdr.h"
 #include "photogonio/imaging/large_buffer.h"
+#include "photogonio/imaging/response_curve.h"
+#include "photogonio/imaging/white_level.h"
 
 namespace photogonio::imaging {
 
@@ -56,7 +58,10 @@ Bracket validate(const std::vector<BracketFrame>& frames, const HdrOptions& opti
       throw InputError(im.meta.source, 0, "exposure_s", "the exposure time is missing or not positive");
     const double s = std::isfinite(options.saturation_dn) ? options.saturation_dn : im.meta.saturation_dn();
     if (!std::isfinite(s) || s <= 0)
-      throw InputError(im.meta.source, 0, "white_level", "the saturation (white) level is unknown; state it");
+      throw InputError(im.meta.source, 0, "sensor.saturation_dn",
+                       "the saturation (white) level is unknown (the file records none, as float images "
+                       "do): state it in the manifest as [sensor] saturation_dn (DN at which the sensor "
+                       "clips, after the black level)");
     sat[k] = options.saturation_fraction * s;
   }
   b.shortest = static_cast<int>(std::min_element(t.begin(), t.end()) - t.begin());
@@ -239,11 +244,17 @@ HdrResult merge_linear_files(const std::vector<BracketFile>& files, const HdrOpt
                          "dark frame file not found (dark frame of '" + f.path.string() + "')");
     }
   std::vector<ImageHeader> headers;
+  std::vector<double> white(files.size(), std::numeric_limits<double>::quiet_NaN());
   bool band_readable = true;
   for (const auto& f : files) {
     ReadOptions ro = read;
     if (std::isfinite(f.exposure_s)) ro.exposure_s = f.exposure_s;
+    if (std::isfinite(f.white_level_dn)) ro.white_level_dn = f.white_level_dn;
     headers.push_back(read_image_header(f.path, ro));
+    if (!headers.back().meta.white_level_stated && !std::isfinite(options.saturation_dn))
+      white[headers.size() - 1] = white_level_of_file(f.path, ro);
+    else if (std::isfinite(f.white_level_dn))
+      white[headers.size() - 1] = f.white_level_dn;
     const ImageHeader& h = headers.back();
     const ImageHeader& h0 = headers.front();
     if (h.width != h0.width || h.height != h0.height || h.channels != h0.channels)
@@ -254,6 +265,15 @@ HdrResult merge_linear_files(const std::vector<BracketFile>& files, const HdrOpt
     if (!std::isfinite(h.meta.exposure_s) || h.meta.exposure_s <= 0)
       throw InputError(f.path.string(), 0, "exposure_s",
                        "the exposure time is missing (not in the file, not given)");
+    if (!h.meta.linear)
+      throw InputError(f.path.string(), 0, "response",
+                       "is a non-linear image (" + h.meta.nonlinear_reason +
+                           "): its values are not proportional to exposure; give a response curve "
+                           "(photogonio calibrate response) to linearise it");
+    if (h.meta.format != h0.meta.format || h.meta.bit_depth != h0.meta.bit_depth)
+      throw InputError(f.path.string(), 0, "",
+                       "is a " + describe_format(h.meta) + " but '" + files[0].path.string() + "' is a " +
+                           describe_format(h0.meta) + ": a bracket must not mix formats or bit depths");
     band_readable = band_readable && h.band_readable;
   }
   const int height = headers[0].height;
@@ -276,6 +296,7 @@ HdrResult merge_linear_files(const std::vector<BracketFile>& files, const HdrOpt
       ro.row_begin = y0;
       ro.row_end = y1;
       if (std::isfinite(files[k].exposure_s)) ro.exposure_s = files[k].exposure_s;
+      if (std::isfinite(white[k])) ro.white_level_dn = white[k];
       images[k] = read_image(files[k].path, ro);
       frames[k].image = &images[k];
       if (!files[k].dark.empty()) {

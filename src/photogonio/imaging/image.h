@@ -21,11 +21,21 @@ struct ImageMeta {
   // The white level (DN, file units): the raw value at which the sensor/ADC saturates.
   // NaN when unknown (8-bit / float files); 65535 for a 16-bit TIFF without metadata.
   double white_level_dn = std::numeric_limits<double>::quiet_NaN();
+  // false when the file states no white level and white_level_dn is only its bit depth's full
+  // scale (a plain 16-bit TIFF or PNG): the level is then found from its histogram
+  // (white_level.h) where it matters.
+  bool white_level_stated = true;
   // The file (or a description) the data came from; used in every error message.
   std::string source;
   // true: samples are proportional to radiance × exposure (raw, linear TIFF, EXR).
   // false: a tone curve was applied (JPEG, processed 8-bit) -> use Debevec HDR (hdr.h).
   bool linear = true;
+  // Why the data are taken as non-linear ("8-bit", "an sRGB ICC profile", ...); "" if linear.
+  std::string nonlinear_reason;
+  // The file's format ("tiff", "png", "jpeg", "exr", "raw", ...; "" unknown) and the bits of
+  // one stored sample (8, 16; 32 for float; 0 unknown): a bracket must not mix them.
+  std::string format;
+  int bit_depth = 0;
   // One name per channel ("r","g","b" for camera raw / RGB files, "y" for grey).
   std::vector<std::string> channel_names;
   // Source row of this Image's row 0 (non-zero after a band read).

@@ -14,6 +14,7 @@
 #include "photogonio/core/output.h"
 #include "photogonio/imaging/codecs.h"
 #include "photogonio/imaging/raw_decode.h"
+#include "photogonio/imaging/response_curve.h"
 #include "photogonio/imaging/tiff_format.h"
 
 namespace photogonio::imaging {
@@ -65,6 +66,21 @@ void check_band(const fs::path& path, const ReadOptions& o, int height, int* row
                          ") are outside the image's " + std::to_string(height) + " rows");
 }
 
+// The format's name for messages and bracket checks: the extension's, or the magic bytes'.
+std::string format_name(const fs::path& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".jpg" || ext == ".jpeg") return "jpeg";
+  if (ext == ".tif" || ext == ".tiff") return "tiff";
+  if (!ext.empty()) return ext.substr(1);
+  std::array<unsigned char, 4> b{};
+  std::ifstream f(path, std::ios::binary);
+  f.read(reinterpret_cast<char*>(b.data()), 4);
+  if (b[0] == 0x89 && b[1] == 'P') return "png";
+  if (b[0] == 0xFF && b[1] == 0xD8) return "jpeg";
+  if (b[0] == 0x76 && b[1] == 0x2F) return "exr";
+  return "image";
+}
+
 Image read_opencv(const fs::path& path, const ReadOptions& o, const detail::TiffLayout* tiff) {
   cv::Mat m;
   try {
@@ -84,34 +100,52 @@ Image read_opencv(const fs::path& path, const ReadOptions& o, const detail::Tiff
   meta.row_offset = o.row_begin;
   meta.source_height = m.rows;
   double full_scale = std::numeric_limits<double>::quiet_NaN();
+  bool stated_white = false;
   switch (m.depth()) {
     case CV_8U:
       full_scale = 255;
       meta.linear = false;
+      meta.nonlinear_reason = "8-bit";
+      meta.bit_depth = 8;
       break;
     case CV_16U:
       full_scale = 65535;
       meta.linear = true;
+      meta.bit_depth = 16;
       break;
     case CV_32F:
       meta.linear = true;
+      meta.bit_depth = 32;
       break;
     default:
       throw InputError(path.string(), 0, "",
                        "unsupported sample type (need 8/16-bit integer or 32-bit float)");
   }
+  meta.format = format_name(path);
   if (tiff) {  // a TIFF our own reader declined (compressed, ...): keep its tags
     const ImageMeta tm = detail::tiff_meta(path, *tiff, o);
     meta.exposure_s = tm.exposure_s;
     meta.iso = tm.iso;
-    if (tiff->has_photogonio_description) meta.linear = true;
-    if (std::isfinite(tiff->white_level_dn)) full_scale = tiff->white_level_dn;
+    meta.format = "tiff";
+    if (tiff->has_photogonio_description) {
+      meta.linear = true;
+      meta.nonlinear_reason.clear();
+    }
+    if (!tiff->nonlinear_tag.empty()) {
+      meta.linear = false;
+      meta.nonlinear_reason = tiff->nonlinear_tag;
+    }
+    if (std::isfinite(tiff->white_level_dn)) {
+      full_scale = tiff->white_level_dn;
+      stated_white = true;
+    }
     if (std::isfinite(tiff->black_level_dn)) meta.black_level_dn = tiff->black_level_dn;
     if (!tiff->channel_names.empty()) meta.channel_names = tiff->channel_names;
   }
   if (std::isfinite(o.exposure_s)) meta.exposure_s = o.exposure_s;
   if (std::isfinite(o.black_level_dn)) meta.black_level_dn = o.black_level_dn;
   meta.white_level_dn = std::isfinite(o.white_level_dn) ? o.white_level_dn : full_scale;
+  meta.white_level_stated = stated_white || std::isfinite(o.white_level_dn) || m.depth() != CV_16U;
   if (meta.channel_names.size() != static_cast<std::size_t>(ch)) {
     meta.channel_names.clear();
     if (ch == 3)
@@ -155,7 +189,40 @@ bool have_exr_reader() {
   }
 }
 
+namespace {
+
+// The metadata an image has once linearised through options.response (response_curve.h).
+void apply_response_meta(ImageMeta& meta, const ReadOptions& options) {
+  if (meta.linear || !options.response) return;
+  meta.linear = true;
+  meta.black_level_dn = 0.0;
+  meta.white_level_dn = kLinearisedFullScaleDn;
+  meta.white_level_stated = true;
+}
+
+ImageHeader read_header_as_stored(const fs::path& path, const ReadOptions& options);
+Image read_as_stored(const fs::path& path, const ReadOptions& options);
+
+}  // namespace
+
 ImageHeader read_image_header(const fs::path& path, const ReadOptions& options) {
+  ImageHeader h = read_header_as_stored(path, options);
+  if (!h.meta.linear && options.response) {
+    // the curve's checks (channels, codes) need the samples: they come with the read
+    apply_response_meta(h.meta, options);
+  }
+  return h;
+}
+
+Image read_image(const fs::path& path, const ReadOptions& options) {
+  Image img = read_as_stored(path, options);
+  if (!img.meta.linear && options.response) linearise(img, *options.response);
+  return img;
+}
+
+namespace {
+
+ImageHeader read_header_as_stored(const fs::path& path, const ReadOptions& options) {
   const Kind kind = classify(path);
   if (kind == Kind::kRaw) return detail::read_raw_header(path, options);
   if (kind == Kind::kTiff) {
@@ -173,7 +240,7 @@ ImageHeader read_image_header(const fs::path& path, const ReadOptions& options) 
   ReadOptions all = options;
   all.row_begin = 0;
   all.row_end = -1;
-  Image img = read_image(path, all);
+  Image img = read_as_stored(path, all);
   ImageHeader h;
   h.width = img.width;
   h.height = img.height;
@@ -182,7 +249,7 @@ ImageHeader read_image_header(const fs::path& path, const ReadOptions& options) 
   return h;
 }
 
-Image read_image(const fs::path& path, const ReadOptions& options) {
+Image read_as_stored(const fs::path& path, const ReadOptions& options) {
   switch (classify(path)) {
     case Kind::kTiff: {
       const detail::TiffLayout t = detail::parse_tiff(path);
@@ -196,6 +263,8 @@ Image read_image(const fs::path& path, const ReadOptions& options) {
   }
   throw InputError(path.string(), 0, "", "unknown image type");
 }
+
+}  // namespace
 
 void write_image8(const fs::path& path, const Image& image) {
   if (image.empty() || (image.channels != 1 && image.channels != 3 && image.channels != 4))

@@ -20,6 +20,8 @@
 
 namespace photogonio::imaging {
 
+struct ResponseCurve;  // response_curve.h
+
 // How a camera raw file becomes linear data (LibRaw; docs/imaging.md lists the exact params).
 struct RawDecode {
   // true: half-size "superpixel" decoding: each 2×2 Bayer cell becomes one pixel with
@@ -39,6 +41,9 @@ struct ReadOptions {
   double black_level_dn = std::numeric_limits<double>::quiet_NaN();  // subtracted from samples
   double white_level_dn = std::numeric_limits<double>::quiet_NaN();
   RawDecode raw;
+  // A camera response curve: non-linear images (meta.linear == false) are linearised through
+  // it as they are read (response_curve.h); linear images are left as they are. Not owned.
+  const ResponseCurve* response = nullptr;
 };
 
 // The size and metadata of an image file without decoding its pixels (cheap for TIFF and raw;

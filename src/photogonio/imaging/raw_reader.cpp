@@ -73,6 +73,8 @@ ImageMeta raw_meta(LibRaw& lr, const fs::path& path, const ReadOptions& o, doubl
   m.black_level_dn = std::isfinite(o.black_level_dn) ? o.black_level_dn : black_mean;
   m.white_level_dn = std::isfinite(o.white_level_dn) ? o.white_level_dn : double(lr.imgdata.color.maximum);
   m.linear = true;
+  m.format = "raw";
+  m.bit_depth = 16;
   m.channel_names = {"r", "g", "b"};
   m.source_height = lr.imgdata.sizes.height / 2;
   return m;

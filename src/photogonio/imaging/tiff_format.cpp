@@ -47,6 +47,9 @@ enum Tag : std::uint16_t {
   kExposureTime = 33434,
   kExifIfd = 34665,
   kIsoSpeed = 34855,
+  kIccProfile = 34675,
+  kExifColorSpace = 40961,
+  kDngWhiteLevel = 50717,
 };
 enum Type : std::uint16_t {
   kByte = 1,
@@ -231,6 +234,52 @@ double json_number(const nlohmann::json& j, const char* key) {
   return kNaN;
 }
 
+// Why an embedded ICC profile makes the data non-linear, or "" when its tone curves are the
+// identity (ICC.1:2010 §10.6 'curv', §10.18 'para'; profiles are big-endian).
+std::string icc_nonlinear_reason(const std::vector<unsigned char>& icc) {
+  auto be32 = [&](std::size_t o) -> std::uint32_t {
+    if (o + 4 > icc.size()) return 0;
+    return std::uint32_t(icc[o]) << 24 | std::uint32_t(icc[o + 1]) << 16 | std::uint32_t(icc[o + 2]) << 8 |
+           icc[o + 3];
+  };
+  auto be16 = [&](std::size_t o) -> std::uint32_t {
+    if (o + 2 > icc.size()) return 0;
+    return std::uint32_t(icc[o]) << 8 | icc[o + 1];
+  };
+  const std::uint32_t n = be32(128);
+  int curves = 0;
+  for (std::uint32_t i = 0; i < n && 132 + 12 * std::size_t(i) + 12 <= icc.size(); ++i) {
+    const std::size_t e = 132 + 12 * std::size_t(i);
+    const std::string sig(icc.begin() + static_cast<long>(e), icc.begin() + static_cast<long>(e + 4));
+    if (sig != "rTRC" && sig != "gTRC" && sig != "bTRC" && sig != "kTRC") continue;
+    ++curves;
+    const std::size_t at = be32(e + 4);
+    if (at + 12 > icc.size()) return "an ICC profile with a malformed tone curve";
+    const std::string type(icc.begin() + static_cast<long>(at), icc.begin() + static_cast<long>(at + 4));
+    if (type == "curv") {
+      const std::uint32_t count = be32(at + 8);
+      if (count == 0) continue;  // identity
+      if (count == 1) {
+        const double gamma = be16(at + 12) / 256.0;
+        if (std::abs(gamma - 1.0) > 0.01) return "an ICC profile with gamma " + std::to_string(gamma);
+        continue;
+      }
+      for (std::uint32_t k = 0; k < count; ++k) {
+        const double want = 65535.0 * k / (count - 1.0), got = be16(at + 12 + 2 * std::size_t(k));
+        if (std::abs(got - want) > 0.01 * 65535.0) return "an ICC profile with a non-linear tone curve";
+      }
+    } else if (type == "para") {
+      const double gamma = static_cast<std::int32_t>(be32(at + 12)) / 65536.0;
+      if (be16(at + 8) != 0 || std::abs(gamma - 1.0) > 0.01)
+        return "an ICC profile with a parametric (gamma " + std::to_string(gamma) + ") tone curve";
+    } else {
+      return "an ICC profile with a tone curve photogonio cannot read";
+    }
+  }
+  if (curves == 0) return "an ICC profile without tone curves photogonio can read";
+  return "";
+}
+
 }  // namespace
 
 TiffLayout parse_tiff(const fs::path& path) {
@@ -250,6 +299,8 @@ TiffLayout parse_tiff(const fs::path& path) {
   const std::vector<Entry> ifd = read_ifd(r, r.u32(4));
   std::vector<double> bits;
   std::uint64_t exif = 0;
+  bool has_icc = false;
+  std::string icc_reason;
   for (const Entry& e : ifd) {
     switch (e.tag) {
       case kImageWidth:
@@ -291,6 +342,17 @@ TiffLayout parse_tiff(const fs::path& path) {
       case kIsoSpeed:
         t.iso = first_value(r, e);
         break;
+      case kDngWhiteLevel:
+        t.white_level_dn = first_value(r, e);
+        break;
+      case kIccProfile:
+        if (e.count > 0 && e.count < (1u << 24)) {
+          std::vector<unsigned char> icc(e.count);
+          r.read(e.value_offset, icc.data(), icc.size());
+          icc_reason = icc_nonlinear_reason(icc);
+          has_icc = true;
+        }
+        break;
       case kExifIfd:
         exif = static_cast<std::uint64_t>(std::clamp(first_value(r, e), 0.0, 4294967295.0));
         break;
@@ -317,8 +379,11 @@ TiffLayout parse_tiff(const fs::path& path) {
     for (const Entry& e : read_ifd(r, exif)) {
       if (e.tag == kExposureTime && !std::isfinite(t.exposure_s)) t.exposure_s = first_value(r, e);
       if (e.tag == kIsoSpeed && !std::isfinite(t.iso)) t.iso = first_value(r, e);
+      if (e.tag == kExifColorSpace && first_value(r, e) == 1.0 && !has_icc)
+        icc_reason = "EXIF ColorSpace sRGB";
     }
   }
+  if (!t.has_photogonio_description) t.nonlinear_tag = icc_reason;
   if (t.channels == 0) t.channels = 1;
   if (t.width <= 0 || t.height <= 0) r.fail("TIFF without a valid ImageWidth/ImageLength");
   if (!bits.empty() && std::all_of(bits.begin(), bits.end(), [&](double b) { return b == bits[0]; }) &&
@@ -376,8 +441,13 @@ ImageMeta tiff_meta(const fs::path& path, const TiffLayout& t, const ReadOptions
   m.white_level_dn = std::isfinite(o.white_level_dn)   ? o.white_level_dn
                      : std::isfinite(t.white_level_dn) ? t.white_level_dn
                                                        : full_scale;
-  // An 8-bit file is taken as tone-mapped unless photogonio wrote it.
-  m.linear = t.bits != 8 || t.has_photogonio_description;
+  m.white_level_stated = std::isfinite(o.white_level_dn) || std::isfinite(t.white_level_dn) || t.bits <= 8;
+  // An 8-bit file is taken as tone-mapped unless photogonio wrote it; so is a file whose ICC
+  // profile or EXIF colour space says it is gamma-encoded.
+  m.format = "tiff";
+  m.bit_depth = t.significant_bits > 0 ? t.significant_bits : t.bits;
+  m.linear = (t.bits != 8 || t.has_photogonio_description) && t.nonlinear_tag.empty();
+  if (!m.linear) m.nonlinear_reason = t.nonlinear_tag.empty() ? "8-bit" : t.nonlinear_tag;
   if (!t.channel_names.empty())
     m.channel_names = t.channel_names;
   else if (t.channels == 3)

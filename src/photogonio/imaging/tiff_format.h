@@ -22,10 +22,14 @@ struct TiffLayout {
   int compression = 1, photometric = 1, planar = 1, sample_format = 1;
   int rows_per_strip = 0;
   std::vector<std::uint64_t> strip_offsets, strip_bytes;
-  // Metadata found in the file (NaN/empty where absent; defaults not applied).
+  // Metadata found in the file (NaN/empty where absent; defaults not applied). The white level
+  // comes from photogonio's ImageDescription or a DNG WhiteLevel tag (50717).
   double exposure_s, iso, black_level_dn, white_level_dn;
   std::vector<std::string> channel_names;
   bool has_photogonio_description = false;
+  // Non-empty when the tags say the data are gamma-encoded: an ICC profile whose tone curves
+  // are not the identity, or EXIF ColorSpace = sRGB without a profile.
+  std::string nonlinear_tag;
   // true when read_tiff_band can read it (else OpenCV must).
   bool own_readable = false;
 };

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
+#include <optional>
 
 #include "photogonio/core/csv.h"
 #include "photogonio/core/error.h"
@@ -14,6 +17,7 @@
 #include "photogonio/imaging/hdr.h"
 #include "photogonio/imaging/image_io.h"
 #include "photogonio/imaging/strip.h"
+#include "photogonio/imaging/white_level.h"
 
 namespace photogonio::measure {
 namespace fs = std::filesystem;
@@ -86,12 +90,15 @@ struct MergedStrip {
 
 // HDR-merges the bracket over a band of rows and averages the strip's rows per column.
 MergedStrip merged_strip(const LightCapture& cap, const Manifest& m, const RowBand& rows, int column_begin,
-                         int column_end, int stride, const ExtractOptions& options) {
+                         int column_end, int stride, const ExtractOptions& options,
+                         const std::map<fs::path, double>& white_levels) {
   std::vector<imaging::BracketFile> files;
   for (std::size_t k = 0; k < cap.images.size(); ++k) {
     const auto& im = cap.images[k];
+    const auto w = white_levels.find(im.file);
     files.push_back({im.file, im.exposure_s, im.dark, m.path.string(), im.line,
-                     "lights[" + cap.id + "].images[" + std::to_string(k) + "].dark"});
+                     "lights[" + cap.id + "].images[" + std::to_string(k) + "].dark",
+                     w == white_levels.end() ? std::numeric_limits<double>::quiet_NaN() : w->second});
   }
   imaging::HdrOptions h;
   h.noise.gain_e_per_dn = m.sensor.gain_e_per_dn;
@@ -102,6 +109,7 @@ MergedStrip merged_strip(const LightCapture& cap, const Manifest& m, const RowBa
   imaging::ReadOptions read;
   read.row_begin = rows.begin;
   read.row_end = rows.end;
+  if (m.response) read.response = &*m.response;
   const auto hdr = imaging::merge_linear_files(files, h, read, options.chunk_rows);
   imaging::StripOptions so;
   so.row_begin = rows.begin;
@@ -117,19 +125,62 @@ MergedStrip merged_strip(const LightCapture& cap, const Manifest& m, const RowBa
   return out;
 }
 
-// Validates every image of a light against the setup's sensor size and the camera's channels.
+// The size message of an image that does not match the setup's camera; says so when it is
+// half or double the setup's (a raw file decoded as half-size superpixels, or a setup written
+// for the other size).
+std::string size_mismatch(const imaging::ImageHeader& h, const Manifest& m) {
+  const int sw = m.setup.camera.width_px, sh = m.setup.camera.height_px;
+  std::string msg = "the image is " + std::to_string(h.width) + "×" + std::to_string(h.height) +
+                    " pixels but the setup's camera (" + m.setup_source + ") is " + std::to_string(sw) + "×" +
+                    std::to_string(sh);
+  const bool raw = h.meta.format == "raw";
+  if (2 * h.width == sw && 2 * h.height == sh)
+    msg += raw ? ": half the setup's size, because photogonio decodes a camera raw file as half-size "
+                 "superpixels (each 2×2 Bayer cell one pixel): give the setup the half-size sensor "
+                 "(width_px " +
+                     std::to_string(h.width) + ", height_px " + std::to_string(h.height) +
+                     ", focal length and principal point in half-size pixels)"
+               : ": half the setup's size (was the setup written for the full-size sensor and the images "
+                 "saved as half-size superpixels?)";
+  else if (h.width == 2 * sw && h.height == 2 * sh)
+    msg += raw ? ": double the setup's size: the setup is in half-size superpixels but this raw "
+                 "file's sensor is twice that"
+               : ": double the setup's size (the setup is written for half-size superpixels, as "
+                 "photogonio decodes camera raw files, but this image is full size)";
+  return msg;
+}
+
+// Validates every image of a light against the setup's sensor size and the camera's channels;
+// a non-linear image without a response curve and a bracket mixing formats or bit depths are
+// refused.
 void check_images(const LightCapture& cap, const Manifest& m, std::size_t channels,
-                  std::vector<std::string>* names) {
+                  std::vector<std::string>* names, std::map<fs::path, double>* white_levels) {
+  std::optional<imaging::ImageHeader> first;
   for (std::size_t k = 0; k < cap.images.size(); ++k) {
     const auto& im = cap.images[k];
-    const auto h = imaging::read_image_header(im.file);
+    const auto stored = imaging::read_image_header(im.file);
     const std::string field = "lights[" + cap.id + "].images[" + std::to_string(k) + "]";
+    if (!stored.meta.linear && !m.response)
+      throw InputError(im.file.string(), 0, field + ".file",
+                       "is a non-linear " + imaging::describe_format(stored.meta) + " (" +
+                           stored.meta.nonlinear_reason +
+                           "): its values are not proportional to the light; name a response curve in " +
+                           m.path.string() +
+                           " (response = \"crf.csv\", from photogonio calibrate response) or give "
+                           "linear images (camera raw, 16-bit linear TIFF, float EXR)");
+    if (first && (stored.meta.format != first->meta.format || stored.meta.bit_depth != first->meta.bit_depth))
+      throw InputError(im.file.string(), 0, field + ".file",
+                       "is a " + imaging::describe_format(stored.meta) + " but " + cap.images.front().file.string() +
+                           " (lights[" + cap.id + "].images[0]) is a " +
+                           imaging::describe_format(first->meta) +
+                           ": a bracket must not mix formats or bit depths");
+    if (!first) first = stored;
+    const imaging::ImageHeader& h = stored;
+    // A file that states no white level: found once from its histogram (white_level.h).
+    if (!h.meta.white_level_stated && !std::isfinite(m.sensor.saturation_dn) && !white_levels->count(im.file))
+      (*white_levels)[im.file] = imaging::white_level_of_file(im.file);
     if (h.width != m.setup.camera.width_px || h.height != m.setup.camera.height_px)
-      throw InputError(im.file.string(), 0, field,
-                       "the image is " + std::to_string(h.width) + "×" + std::to_string(h.height) +
-                           " pixels but the setup's camera (" + m.setup_source + ") is " +
-                           std::to_string(m.setup.camera.width_px) + "×" +
-                           std::to_string(m.setup.camera.height_px));
+      throw InputError(im.file.string(), 0, field, size_mismatch(h, m));
     if (channels != 0 && static_cast<std::size_t>(h.channels) != channels)
       throw InputError(im.file.string(), 0, field,
                        "the image has " + std::to_string(h.channels) + " channels but the camera (" +
@@ -173,11 +224,13 @@ double noise_error(const imaging::StripProfile& p, std::size_t i, int c) {
 
 SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSummary* summary) {
   const int stride = options.column_stride > 0 ? options.column_stride : m.column_stride;
+  const int min_usable = options.min_usable_samples > 0 ? options.min_usable_samples : m.min_usable_samples;
   if (options.quantity != "radiance_factor" && options.quantity != "brdf")
     throw InputError("extract", 0, "quantity", "must be radiance_factor or brdf");
   const std::size_t nch = m.camera ? m.camera->channel_count() : 0;
   std::vector<std::string> channel_names;
-  for (const auto& cap : m.lights) check_images(cap, m, nch, &channel_names);
+  std::map<fs::path, double> white_levels;
+  for (const auto& cap : m.lights) check_images(cap, m, nch, &channel_names, &white_levels);
   if (m.camera) channel_names = m.camera->channels;
   const std::size_t channels = channel_names.size();
   std::vector<double> ref_factor = m.reference.radiance_factor;
@@ -202,7 +255,7 @@ SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSum
     const geometry::Light& light = *lit_it;
 
     const MergedStrip sample =
-        merged_strip(cap, m, m.sample_rows, m.column_begin, m.column_end, stride, options);
+        merged_strip(cap, m, m.sample_rows, m.column_begin, m.column_end, stride, options, white_levels);
     const StripGeometry gs = strip_geometry(m.setup, light_index, m.sample_rows, columns, m.angle_rows);
     if (gs.column != sample.profile.column)
       throw ComputeError("extract: the strip's columns and the geometry's columns differ");
@@ -213,7 +266,7 @@ SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSum
     std::vector<std::uint8_t> ref_bad(n, 0), ref_saturated(n, 0), ref_under(n, 0);
     if (m.reference.kind == ReferenceKind::kWhiteOnCylinder) {
       const MergedStrip ref =
-          merged_strip(cap, m, m.reference_rows, m.column_begin, m.column_end, stride, options);
+          merged_strip(cap, m, m.reference_rows, m.column_begin, m.column_end, stride, options, white_levels);
       const StripGeometry gr = strip_geometry(m.setup, light_index, m.reference_rows, columns, m.angle_rows);
       for (std::size_t i = 0; i < n; ++i) {
         for (std::size_t c = 0; c < channels; ++c) {
@@ -229,7 +282,7 @@ SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSum
       // [PaperIV, Eq 3]: the tile's mean radiance over its box, its irradiance from its centre
       // and normal: E_tile ∝ cos(n_tile, L − P_tile) / |L − P_tile|².
       const int cb = m.reference.tile_column_begin, ce = m.reference.tile_column_end;
-      const MergedStrip ref = merged_strip(cap, m, m.reference_rows, cb, ce, 1, options);
+      const MergedStrip ref = merged_strip(cap, m, m.reference_rows, cb, ce, 1, options, white_levels);
       const Eigen::Vector3d to_light = geometry::light_position_mm(light) - m.reference.tile_centre_mm;
       const double d2 = to_light.squaredNorm();
       const double cos_t = m.reference.tile_normal.dot(to_light.normalized());
@@ -345,6 +398,27 @@ SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSum
         }
       }
     }
+    const auto region_text = [&](const RowBand& rows) {
+      return "rows [" + std::to_string(rows.begin) + ", " + std::to_string(rows.end) + ") × columns [" +
+             std::to_string(m.column_begin) + ", " + std::to_string(m.column_end) + ")";
+    };
+    if (light_samples.empty())
+      throw InputError(m.path.string(), 0, "regions.sample_rows",
+                       "the sample strip (" + region_text(m.sample_rows) +
+                           ") is off the cylinder: the setup (" + m.setup_source +
+                           ") puts none of its pixels on the cylinder's image; check the rows and the setup");
+    if (m.reference.kind == ReferenceKind::kWhiteOnCylinder &&
+        std::find(ref_bad.begin(), ref_bad.end(), std::uint8_t{0}) == ref_bad.end()) {
+      bool ref_on_cylinder = false;
+      geometry::RowGeometryBuilder builder(m.setup);
+      const double centre = 0.5 * (m.reference_rows.begin + m.reference_rows.end - 1);
+      for (std::uint8_t hit : builder.row(centre, columns).hit) ref_on_cylinder = ref_on_cylinder || hit;
+      if (!ref_on_cylinder)
+        throw InputError(m.path.string(), 0, "regions.reference_rows",
+                         "the reference strip (" + region_text(m.reference_rows) +
+                             ") is off the cylinder: the setup (" + m.setup_source +
+                             ") puts none of its pixels on the cylinder's image; check the rows and the setup");
+    }
     if (lit_columns == 0)
       throw ComputeError("extract: light '" + cap.id + "' (theta_deg = " + format_number(light.theta_deg) +
                          " in " + m.setup_source +
@@ -376,6 +450,24 @@ SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSum
           ub = std::sqrt(ub * ub + ug * ug);
         }
       }
+    }
+    const std::size_t usable_count = static_cast<std::size_t>(
+        std::count_if(light_samples.begin(), light_samples.end(), [](const Sample& s) { return s.flags == 0; }));
+    if (usable_count < static_cast<std::size_t>(min_usable)) {
+      std::size_t n_sat = 0, n_under = 0, n_out = 0;
+      for (const Sample& s : light_samples) {
+        n_sat += (s.flags & kFlagSaturated) != 0;
+        n_under += (s.flags & kFlagUnderexposed) != 0;
+        n_out += (s.flags & kFlagOutsideUsable) != 0;
+      }
+      throw InputError(m.path.string(), 0, "min_usable_samples",
+                       "light '" + cap.id + "' gives " + std::to_string(usable_count) +
+                           " usable samples, fewer than the minimum " + std::to_string(min_usable) + " (of " +
+                           std::to_string(light_samples.size()) + " columns on the cylinder in " +
+                           region_text(m.sample_rows) + ": " + std::to_string(n_sat) + " saturated, " +
+                           std::to_string(n_under) + " underexposed, " + std::to_string(n_out) +
+                           " outside the usable region); check the strips' rows and columns and the "
+                           "exposures, or lower min_usable_samples (extract --min-usable-samples)");
     }
     for (const Sample& s : light_samples) t.append(s);
     ++done;

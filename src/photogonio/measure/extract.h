@@ -19,6 +19,9 @@ struct ExtractOptions {
   int column_stride = 0;
   // "radiance_factor" (β, default) or "brdf" (f_r = β/π in 1/sr).
   std::string quantity = "radiance_factor";
+  // A light with fewer usable samples (no flag) than this is an InputError; 0 = the manifest's
+  // min_usable_samples (default kDefaultMinUsableSamples).
+  int min_usable_samples = 0;
   // Rows read per band from the image files (bounded memory for large images).
   int chunk_rows = 256;
   // Called after each light with (lights done, lights in total).
@@ -35,8 +38,9 @@ struct ExtractSummary {
 };
 
 // Throws InputError for bad captures (unreadable or truncated images, sizes that do not match
-// the setup or each other, strips outside the image, a strip saturated in every exposure at
-// every column). The table's metadata holds the setup, channels, units and the manifest.
+// the setup or each other, strips outside the image or off the cylinder, a strip saturated in
+// every exposure at every column, non-linear images without a response curve, a bracket mixing
+// formats or bit depths, a light with fewer than min_usable_samples usable samples). The table's metadata holds the setup, channels, units and the manifest.
 SampleTable extract(const Manifest& manifest, const ExtractOptions& options = {},
                     ExtractSummary* summary = nullptr);
 

@@ -216,6 +216,13 @@ void parse_reference(const Fields& m, Manifest& out) {
   }
   for (double v : r.radiance_factor)
     if (!(v > 0.0) || !std::isfinite(v)) f.fail("radiance_factor", "must be positive");
+  // A radiance factor is a fraction; a diffuse white above 1.5 is a percentage written as one.
+  for (double v : r.radiance_factor)
+    if (v > kMaxReferenceRadianceFactor)
+      f.fail("radiance_factor",
+             format_number(v) + " is above " + format_number(kMaxReferenceRadianceFactor) +
+                 ": a radiance factor is a fraction, not a percentage (for " + format_number(v) + " % write " +
+                 format_number(v / 100.0) + ")");
   if (r.kind == ReferenceKind::kFlatTile) {
     const auto c = f.numbers("centre_mm");
     if (c.size() != 3) f.fail("centre_mm", "must be [x, y, z] in mm (world frame)");
@@ -281,6 +288,7 @@ std::vector<fs::path> Manifest::input_files() const {
   if (fs::is_regular_file(light_spd_spec)) out.push_back(light_spd_spec);
   if (uncertainty.stated && fs::is_regular_file(uncertainty.source)) out.push_back(uncertainty.source);
   if (ruler) out.push_back(ruler->ticks_file);
+  if (response) out.push_back(response_file);
   for (const auto& l : lights)
     for (const auto& im : l.images) {
       out.push_back(im.file);
@@ -307,7 +315,7 @@ Manifest parse_manifest(const std::string& text, const fs::path& path) {
   Fields f(root, src, "");
   f.allow_only({"format", "setup", "camera", "light_spd", "column_stride", "row_average", "clip_sigma",
                 "angle_rows", "max_angle_deg", "irradiance_correction", "regions", "reference", "sensor",
-                "uncertainty", "ruler", "lights"});
+                "uncertainty", "ruler", "lights", "response", "min_usable_samples"});
   if (f.has("format") && f.string("format") != "photogonio-capture-1")
     f.fail("format", "unknown format (this version reads \"photogonio-capture-1\")");
 
@@ -355,6 +363,12 @@ Manifest parse_manifest(const std::string& text, const fs::path& path) {
   m.max_angle_deg = f.positive("max_angle_deg", 80.0);
   if (m.max_angle_deg > 90.0) f.fail("max_angle_deg", "must be at most 90");
   m.irradiance_correction = f.boolean("irradiance_correction", true);
+  if (f.has("response")) {
+    m.response_file = existing_file(f, "response", m.dir, f.string("response"));
+    m.response = imaging::read_response_curve(m.response_file);
+  }
+  m.min_usable_samples = f.integer("min_usable_samples", kDefaultMinUsableSamples);
+  if (m.min_usable_samples < 1) f.fail("min_usable_samples", "must be a positive integer");
 
   // Regions.
   {

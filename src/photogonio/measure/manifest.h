@@ -18,6 +18,7 @@
 #include "photogonio/geometry/ruler.h"
 #include "photogonio/geometry/setup.h"
 #include "photogonio/geometry/uncertainty.h"
+#include "photogonio/imaging/response_curve.h"
 #include "photogonio/imaging/strip.h"
 
 namespace photogonio::measure {
@@ -58,6 +59,13 @@ inline constexpr EnumEntry<ReferenceKind> kReferenceKindNames[] = {
 constexpr EnumTable<ReferenceKind> enum_table(ReferenceKind) {
   return {"reference type", kReferenceKindNames};
 }
+
+// A reference white's radiance factor above this is taken for a percentage (90 for 0.9).
+inline constexpr double kMaxReferenceRadianceFactor = 1.5;
+
+// Fewer usable samples (no flag) than this for a light is an error (manifest min_usable_samples,
+// extract --min-usable-samples).
+inline constexpr int kDefaultMinUsableSamples = 20;
 
 struct Reference {
   ReferenceKind kind = ReferenceKind::kWhiteOnCylinder;
@@ -131,6 +139,12 @@ struct Manifest {
   SensorSettings sensor;
   GeometricUncertainty uncertainty;
   std::optional<RulerRegion> ruler;
+  // The camera response curve that linearises non-linear images (`response = "crf.csv"`);
+  // without it, non-linear images are an error.
+  std::optional<imaging::ResponseCurve> response;
+  std::filesystem::path response_file;
+  // A light with fewer usable samples than this is an error (`min_usable_samples`).
+  int min_usable_samples = kDefaultMinUsableSamples;
 
   // Every input file (setup, camera, SPD, images, darks) for provenance and --force checks.
   std::vector<std::filesystem::path> input_files() const;

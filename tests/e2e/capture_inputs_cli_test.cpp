@@ -1,0 +1,354 @@
+// Inputs that cannot silently go wrong, through the command line: non-linear images without a
+// response curve, brackets mixing formats, white levels that the file does not state, a
+// reference radiance factor in percent, strips off the cylinder or with too few usable
+// samples, images half or double the setup's size, float images without a saturation level.
+// Each bad input exits with code 2, names the file and field, and writes nothing; the good
+// ones give the β of the 16-bit capture they were made from.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "support/test_support.h"
+
+namespace photogonio {
+namespace {
+namespace fs = std::filesystem;
+
+constexpr double kGamma = 2.2;
+// photogonio simulate's default sensor: 14 bits, black level 512 DN.
+constexpr double kBlackDn = 512.0, kWhiteDn = 16383.0;
+
+fs::path simulate(const std::string& tag, const std::string& exposures) {
+  const fs::path dir = test::temp_dir(tag) / "cap";
+  const auto r = test::run_cli("simulate --material red --out " + test::q(dir) +
+                               " --rows 24 --lights 0,-30 --exposures " + exposures + " --quiet");
+  if (r.exit_code != 0) throw std::runtime_error("simulate: " + r.err);
+  return dir;
+}
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
+  return s;
+}
+
+// A copy of a simulated capture with every image (and dark frame) converted by `convert` and
+// written with extension `ext`; the manifest names the new files.
+fs::path convert_capture(const fs::path& src, const std::string& name,
+                         const std::function<cv::Mat(const cv::Mat&)>& convert, const std::string& ext,
+                         const std::vector<int>& params = {}) {
+  const fs::path dst = src.parent_path() / name;
+  fs::create_directories(dst);
+  for (const auto& e : fs::directory_iterator(src)) {
+    if (e.path().extension() != ".tif") continue;
+    const cv::Mat m = cv::imread(e.path().string(), cv::IMREAD_UNCHANGED);
+    if (m.empty()) throw std::runtime_error("cannot read " + e.path().string());
+    fs::path out = dst / e.path().filename();
+    out.replace_extension(ext);
+    if (!cv::imwrite(out.string(), convert(m), params))
+      throw std::runtime_error("cannot write " + out.string());
+  }
+  fs::copy_file(src / "setup.toml", dst / "setup.toml");
+  test::write_text(dst / "manifest.toml",
+                   replace_all(test::read_text(src / "manifest.toml"), ".tif\"", ext + "\""));
+  return dst;
+}
+
+// 14-bit linear DN → 8-bit codes after a 1/2.2 tone curve.
+cv::Mat to_gamma8(const cv::Mat& m) {
+  cv::Mat out(m.rows, m.cols, CV_MAKETYPE(CV_8U, m.channels()));
+  const int n = m.cols * m.channels();
+  for (int y = 0; y < m.rows; ++y) {
+    const auto* src = m.ptr<std::uint16_t>(y);
+    auto* dst = out.ptr<std::uint8_t>(y);
+    for (int i = 0; i < n; ++i) {
+      const double e = std::clamp((src[i] - kBlackDn) / (kWhiteDn - kBlackDn), 0.0, 1.0);
+      dst[i] = static_cast<std::uint8_t>(std::lround(255.0 * std::pow(e, 1.0 / kGamma)));
+    }
+  }
+  return out;
+}
+
+// The gamma-2.2 response curve as a CSV (the curve to_gamma8 applied).
+void write_gamma_curve(const fs::path& path) {
+  std::ostringstream s;
+  s << "code,r,g,b\n";
+  for (int z = 0; z < 256; ++z) {
+    const double e = std::pow(std::max(z, 1) / 255.0, kGamma) * (z == 0 ? 0.5 : 1.0);
+    s << z << "," << e << "," << e << "," << e << "\n";
+  }
+  test::write_text(path, s.str());
+}
+
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::size_t col(const std::string& name) const {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  }
+  double num(std::size_t r, const std::string& name) const { return std::stod(rows[r][col(name)]); }
+};
+
+Table read_table(const fs::path& p) {
+  std::istringstream in(test::read_text(p));
+  Table t;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> f;
+    std::stringstream ls(line);
+    for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+    if (t.header.empty())
+      t.header = f;
+    else
+      t.rows.push_back(f);
+  }
+  return t;
+}
+
+// The key of a sample: light and column.
+std::string key(const Table& t, std::size_t r) {
+  return t.rows[r][t.col("light_id")] + "/" + t.rows[r][t.col("column")];
+}
+
+// Runs a command that must fail with exit code 2, name every fragment, and leave `dir` as it was.
+void expect_refused(const std::string& args, const fs::path& dir, const std::vector<std::string>& fragments) {
+  std::vector<fs::path> before;
+  for (const auto& e : fs::directory_iterator(dir)) before.push_back(e.path());
+  const auto r = test::run_cli(args);
+  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.out << r.err;
+  for (const auto& f : fragments)
+    EXPECT_NE(r.err.find(f), std::string::npos) << "'" << f << "' not in: " << r.err;
+  std::vector<fs::path> after;
+  for (const auto& e : fs::directory_iterator(dir)) after.push_back(e.path());
+  std::sort(before.begin(), before.end());
+  std::sort(after.begin(), after.end());
+  EXPECT_EQ(before, after) << args << ": wrote something";
+}
+
+std::string extract_args(const fs::path& manifest, const fs::path& out) {
+  return "extract " + test::q(manifest) + " --out " + test::q(out) + " --quiet";
+}
+
+TEST(CaptureInputs, EightBitPngsAreRefusedWithoutAResponseCurveAndMatchTheLinearCaptureWithIt) {
+  const fs::path cap = simulate("inputs-png", "0.01,0.16");
+  const fs::path png = convert_capture(cap, "png", to_gamma8, ".png");
+  expect_refused(extract_args(png / "manifest.toml", png / "s.csv"), png,
+                 {"L0_0.01s.png", "non-linear", "8-bit PNG", "response", "lights[L0].images[0]"});
+
+  write_gamma_curve(png / "crf.csv");
+  test::write_text(png / "manifest.toml",
+                   "response = \"crf.csv\"\n" + test::read_text(png / "manifest.toml"));
+  const auto r8 = test::run_cli(extract_args(png / "manifest.toml", png / "s.csv"));
+  ASSERT_EQ(r8.exit_code, 0) << r8.err;
+  const auto r16 = test::run_cli(extract_args(cap / "manifest.toml", cap / "s.csv"));
+  ASSERT_EQ(r16.exit_code, 0) << r16.err;
+  const Table t8 = read_table(png / "s.csv"), t16 = read_table(cap / "s.csv");
+  std::map<std::string, std::size_t> at16;
+  for (std::size_t r = 0; r < t16.rows.size(); ++r) at16[key(t16, r)] = r;
+  // Each usable sample's β agrees with the 16-bit capture's within three combined standard
+  // uncertainties (the 8-bit one holds the codes' rounding in its row scatter), for nearly all.
+  int compared = 0, within = 0;
+  for (std::size_t r = 0; r < t8.rows.size(); ++r) {
+    const auto it = at16.find(key(t8, r));
+    ASSERT_NE(it, at16.end());
+    if (t8.num(r, "flags") != 0 || t16.num(it->second, "flags") != 0) continue;
+    for (const std::string c : {"r", "g", "b"}) {
+      const double d = t8.num(r, "beta_" + c) - t16.num(it->second, "beta_" + c);
+      const double u = std::hypot(t8.num(r, "u_beta_" + c), t16.num(it->second, "u_beta_" + c));
+      ++compared;
+      within += std::abs(d) <= 3.0 * u;
+    }
+  }
+  ASSERT_GT(compared, 1000);
+  EXPECT_GE(within, 0.95 * compared) << within << " of " << compared;
+}
+
+TEST(CaptureInputs, ABracketMixingATiffAndAPngIsRefused) {
+  const fs::path cap = simulate("inputs-mixed", "0.01,0.16");
+  const fs::path png = convert_capture(cap, "png", to_gamma8, ".png");
+  write_gamma_curve(png / "crf.csv");
+  std::string m = test::read_text(png / "manifest.toml");
+  m = "response = \"crf.csv\"\n" +
+      replace_all(m, "\"L0_0.16s.png\"", "\"" + (cap / "L0_0.16s.tif").string() + "\"");
+  test::write_text(png / "manifest.toml", m);
+  expect_refused(extract_args(png / "manifest.toml", png / "s.csv"), png,
+                 {"L0_0.16s.tif", "16-bit TIFF", "8-bit PNG", "mix", "lights[L0].images[1]"});
+}
+
+TEST(CaptureInputs, CalibrateResponseRecoversTheGammaCurveAndRefusesBadBrackets) {
+  const fs::path dir = test::temp_dir("inputs-crf");
+  const std::vector<double> times{1.0, 0.25, 0.0625, 0.015625};
+  std::string args = "calibrate response";
+  std::string list;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    cv::Mat m(32, 300, CV_8UC3);
+    for (int y = 0; y < m.rows; ++y)
+      for (int x = 0; x < m.cols; ++x)
+        for (int c = 0; c < 3; ++c) {
+          const double e = std::clamp(std::pow(10.0, -3.5 + 3.5 * x / (m.cols - 1.0)) * times[k], 0.0, 1.0);
+          m.at<cv::Vec3b>(y, x)[c] =
+              static_cast<std::uint8_t>(std::lround(255.0 * std::pow(e, 1.0 / kGamma)));
+        }
+    const fs::path f = dir / ("b" + std::to_string(k) + ".png");
+    cv::imwrite(f.string(), m);
+    args += " " + test::q(f);
+    list += (k ? "," : "") + std::to_string(times[k]);
+  }
+  // PNGs record no exposure time.
+  expect_refused(args + " --out " + test::q(dir / "crf.csv"), dir, {"b0.png", "exposure", "--exposures"});
+  const auto r =
+      test::run_cli(args + " --exposures " + list + " --out " + test::q(dir / "crf.csv") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Table t = read_table(dir / "crf.csv");
+  ASSERT_EQ(t.rows.size(), 256u);
+  // The curve's shape: exposure(code 64) / exposure(code 192) is (64/192)^2.2 for the tone curve
+  // that made the files, to within the rounding of the codes (half a code: 2.2/(2·64) at 64).
+  for (const std::string c : {"r", "g", "b"}) {
+    const double ratio = t.num(64, c) / t.num(192, c);
+    EXPECT_NEAR(ratio / std::pow(64.0 / 192.0, kGamma), 1.0, 0.1) << c;
+  }
+  // A bracket of a PNG and a JPEG.
+  cv::imwrite((dir / "b1.jpg").string(), cv::imread((dir / "b1.png").string()));
+  expect_refused("calibrate response " + test::q(dir / "b0.png") + " " + test::q(dir / "b1.jpg") +
+                     " --exposures 1,0.25 --out " + test::q(dir / "crf2.csv"),
+                 dir, {"b1.jpg", "mix"});
+}
+
+TEST(CaptureInputs, ATiffThatClipsBelowFullScaleIsSaturatedAtItsPileUp) {
+  // The long exposure clips the reference and the highlight; written as plain 16-bit TIFFs
+  // (no white level stated) that clip at 60000, four times the 14-bit codes.
+  const fs::path cap = simulate("inputs-clip", "0.01,0.5");
+  constexpr double kClip = 60000;
+  const auto clip16 = [&](const cv::Mat& m) {
+    cv::Mat out;
+    m.convertTo(out, CV_32F, 4.0);
+    cv::min(out, kClip, out);
+    out.convertTo(out, CV_16U);
+    return out;
+  };
+  const fs::path clipped = convert_capture(cap, "clipped", clip16, ".tiff");
+  const auto r16 = test::run_cli(extract_args(cap / "manifest.toml", cap / "s.csv"));
+  ASSERT_EQ(r16.exit_code, 0) << r16.err;
+  const auto rc = test::run_cli(extract_args(clipped / "manifest.toml", clipped / "s.csv"));
+  ASSERT_EQ(rc.exit_code, 0) << rc.err;
+  // The same manifest told that the files saturate only at full scale: the clipped pixels count.
+  test::write_text(clipped / "full.toml", replace_all(test::read_text(clipped / "manifest.toml"),
+                                                      "[sensor]\n", "[sensor]\nsaturation_dn = 65535\n"));
+  const auto rf = test::run_cli(extract_args(clipped / "full.toml", clipped / "full.csv"));
+  ASSERT_EQ(rf.exit_code, 0) << rf.err;
+  const Table t16 = read_table(cap / "s.csv"), tc = read_table(clipped / "s.csv"),
+              tf = read_table(clipped / "full.csv");
+  ASSERT_EQ(t16.rows.size(), tc.rows.size());
+  ASSERT_EQ(t16.rows.size(), tf.rows.size());
+  double peak16 = 0, peakc = 0, peakf = 0;
+  for (std::size_t r = 0; r < t16.rows.size(); ++r) {
+    if (t16.num(r, "flags") != 0) continue;
+    peak16 = std::max(peak16, t16.num(r, "beta_r"));
+    peakc = std::max(peakc, tc.num(r, "beta_r"));
+    peakf = std::max(peakf, tf.num(r, "beta_r"));
+  }
+  ASSERT_GT(peak16, 0.0);
+  // With the level found at the pile-up the peak is the 14-bit capture's (its noise: < 2 %);
+  // taken at full scale, the clipped long exposure pulls it far down.
+  EXPECT_NEAR(peakc / peak16, 1.0, 0.02);
+  EXPECT_LT(peakf / peak16, 0.9);
+}
+
+class CaptureFieldChecks : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { cap_ = new fs::path(simulate("inputs-fields", "0.01,0.16")); }
+  static void TearDownTestSuite() { delete cap_; }
+  // A case folder with an edited copy of the manifest (absolute image paths).
+  fs::path case_dir(const std::string& name, const std::function<std::string(std::string)>& edit) {
+    const fs::path d = cap_->parent_path() / name;
+    fs::create_directories(d);
+    std::string m = test::read_text(*cap_ / "manifest.toml");
+    for (const auto& e : fs::directory_iterator(*cap_)) {
+      const std::string f = e.path().filename().string();
+      m = replace_all(m, "\"" + f + "\"", "\"" + e.path().string() + "\"");
+    }
+    test::write_text(d / "manifest.toml", edit(m));
+    return d;
+  }
+  static fs::path* cap_;
+};
+fs::path* CaptureFieldChecks::cap_ = nullptr;
+
+TEST_F(CaptureFieldChecks, ARadianceFactorInPercentSuggestsTheFraction) {
+  const fs::path d = case_dir("percent", [](std::string m) {
+    const auto at = m.find("radiance_factor = [");
+    const auto end = m.find('\n', at);
+    return m.replace(at, end - at, "radiance_factor = 90");
+  });
+  expect_refused(extract_args(d / "manifest.toml", d / "s.csv"), d,
+                 {"manifest.toml", "reference.radiance_factor", "0.9", "percent"});
+}
+
+TEST_F(CaptureFieldChecks, ARegionOffTheCylinderIsAnError) {
+  const fs::path d = case_dir("off", [](std::string m) {
+    return replace_all(m, "reference_rows = [14, 19]\n", "reference_rows = [14, 19]\ncolumns = [0, 40]\n");
+  });
+  expect_refused(extract_args(d / "manifest.toml", d / "s.csv"), d,
+                 {"manifest.toml", "regions.sample_rows", "off the cylinder"});
+}
+
+TEST_F(CaptureFieldChecks, FewerUsableSamplesThanTheMinimumIsAnError) {
+  // Columns at the cylinder's edge: seen, but beyond the usable angles.
+  const fs::path d = case_dir("few", [](std::string m) {
+    return replace_all(m, "reference_rows = [14, 19]\n",
+                       "reference_rows = [14, 19]\ncolumns = [1040, 1060]\n");
+  });
+  expect_refused(extract_args(d / "manifest.toml", d / "s.csv"), d,
+                 {"manifest.toml", "min_usable_samples", "light 'L0'", "usable samples"});
+  // The whole strip, but a minimum above its columns (the option, then the manifest field).
+  const fs::path all = case_dir("many", [](std::string m) { return m; });
+  expect_refused(extract_args(all / "manifest.toml", all / "s.csv") + " --min-usable-samples 100000", all,
+                 {"min_usable_samples", "fewer than the minimum 100000"});
+  const fs::path field = case_dir("field", [](std::string m) { return "min_usable_samples = 100000\n" + m; });
+  expect_refused(extract_args(field / "manifest.toml", field / "s.csv"), field,
+                 {"fewer than the minimum 100000"});
+  const fs::path zero = case_dir("zero", [](std::string m) { return "min_usable_samples = 0\n" + m; });
+  expect_refused(extract_args(zero / "manifest.toml", zero / "s.csv"), zero,
+                 {"min_usable_samples", "positive"});
+}
+
+TEST_F(CaptureFieldChecks, ImagesHalfTheSetupsSizeSaySo) {
+  const fs::path d = case_dir("double", [](std::string m) { return m; });
+  std::string setup = test::read_text(*cap_ / "setup.toml");
+  setup = replace_all(setup, "width_px = 3872", "width_px = 7744");
+  setup = replace_all(setup, "height_px = 24", "height_px = 48");
+  test::write_text(d / "setup.toml", setup);
+  test::write_text(d / "manifest.toml",
+                   replace_all(test::read_text(d / "manifest.toml"),
+                               "\"" + (*cap_ / "setup.toml").string() + "\"", "\"setup.toml\""));
+  expect_refused(extract_args(d / "manifest.toml", d / "s.csv"), d,
+                 {"L0_0.01s.tif", "half the setup's size"});
+}
+
+TEST_F(CaptureFieldChecks, AFloatExrWithoutASaturationLevelNamesSensorSaturationDn) {
+  const auto to_float = [](const cv::Mat& m) {
+    cv::Mat out;
+    m.convertTo(out, CV_32F, 1.0, -kBlackDn);
+    return out;
+  };
+  fs::path exr;
+  try {
+    exr = convert_capture(*cap_, "exr", to_float, ".exr");
+  } catch (const std::exception& e) {
+    GTEST_SKIP() << "this OpenCV writes no EXR: " << e.what();
+  }
+  expect_refused(extract_args(exr / "manifest.toml", exr / "s.csv"), exr, {".exr", "[sensor] saturation_dn"});
+}
+
+}  // namespace
+}  // namespace photogonio
