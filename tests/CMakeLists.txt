@@ -68,7 +68,7 @@ photogonio_test(e2e MODULES core colour LIBS photogonio_opencv_codecs  # render_
        GonioCli.BadInputFailsCleanly RenderCli.SameSeedGivesTheSameImageWhateverTheThreads
        SimulateRuler.CalibratingAPerturbedSetupOnTheSimulatedRulerRecoversTheTrueAngles
        SimulateRuler.WithoutTheOptionThereIsNoRulerAndBadRowsAreRefused
-       Cases/BadInputCatalogue.* Contradictions.* OutputFaults.*)
+       Cases/BadInputCatalogue.* Contradictions.* OutputFaults.* CaptureInputs.*)
 
 # The installed package is usable from another project.
 add_test(NAME install_find_package

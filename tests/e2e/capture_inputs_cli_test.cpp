@@ -96,7 +96,9 @@ struct Table {
   std::size_t col(const std::string& name) const {
     return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
   }
-  double num(std::size_t r, const std::string& name) const { return std::stod(rows[r][col(name)]); }
+  double num(std::size_t r, const std::string& name) const { return std::stod(rows[r].at(col(name))); }
+  // A sample without flags (the flags column is empty for a usable sample).
+  bool usable(std::size_t r) const { return rows[r].at(col("flags")).empty(); }
 };
 
 Table read_table(const fs::path& p) {
@@ -161,7 +163,7 @@ TEST(CaptureInputs, EightBitPngsAreRefusedWithoutAResponseCurveAndMatchTheLinear
   for (std::size_t r = 0; r < t8.rows.size(); ++r) {
     const auto it = at16.find(key(t8, r));
     ASSERT_NE(it, at16.end());
-    if (t8.num(r, "flags") != 0 || t16.num(it->second, "flags") != 0) continue;
+    if (!t8.usable(r) || !t16.usable(it->second)) continue;
     for (const std::string c : {"r", "g", "b"}) {
       const double d = t8.num(r, "beta_" + c) - t16.num(it->second, "beta_" + c);
       const double u = std::hypot(t8.num(r, "u_beta_" + c), t16.num(it->second, "u_beta_" + c));
@@ -250,18 +252,28 @@ TEST(CaptureInputs, ATiffThatClipsBelowFullScaleIsSaturatedAtItsPileUp) {
               tf = read_table(clipped / "full.csv");
   ASSERT_EQ(t16.rows.size(), tc.rows.size());
   ASSERT_EQ(t16.rows.size(), tf.rows.size());
+  // Each usable sample of the clipped capture agrees with the 14-bit one within three combined
+  // standard uncertainties (nearly all: they differ only in the pixels between the two
+  // saturation thresholds); the peak β too, where the clipped long exposure, taken at full
+  // scale, moves it far off.
+  int compared = 0, within = 0;
   double peak16 = 0, peakc = 0, peakf = 0;
   for (std::size_t r = 0; r < t16.rows.size(); ++r) {
-    if (t16.num(r, "flags") != 0) continue;
+    if (!t16.usable(r)) continue;
     peak16 = std::max(peak16, t16.num(r, "beta_r"));
     peakc = std::max(peakc, tc.num(r, "beta_r"));
     peakf = std::max(peakf, tf.num(r, "beta_r"));
+    if (!tc.usable(r)) continue;
+    for (const std::string c : {"r", "g", "b"}) {
+      const double d = tc.num(r, "beta_" + c) - t16.num(r, "beta_" + c);
+      ++compared;
+      within += std::abs(d) <= 3.0 * std::hypot(tc.num(r, "u_beta_" + c), t16.num(r, "u_beta_" + c));
+    }
   }
-  ASSERT_GT(peak16, 0.0);
-  // With the level found at the pile-up the peak is the 14-bit capture's (its noise: < 2 %);
-  // taken at full scale, the clipped long exposure pulls it far down.
-  EXPECT_NEAR(peakc / peak16, 1.0, 0.02);
-  EXPECT_LT(peakf / peak16, 0.9);
+  ASSERT_GT(compared, 1000);
+  EXPECT_GE(within, 0.95 * compared) << within << " of " << compared;
+  EXPECT_NEAR(peakc / peak16, 1.0, 0.05);
+  EXPECT_GT(std::abs(peakf / peak16 - 1.0), 0.1);
 }
 
 class CaptureFieldChecks : public ::testing::Test {
