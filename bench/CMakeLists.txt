@@ -19,3 +19,9 @@ photogonio_bench(extract MODULES measure simulate)
 photogonio_bench(fit MODULES fit simulate)
 photogonio_bench(render MODULES render)
 photogonio_bench(imaging MODULES imaging)
+
+# Not a Google Benchmark: a program that only reads image files (scripts/bench-capture's floor).
+add_executable(bench_read_images ${CMAKE_CURRENT_SOURCE_DIR}/read_images.cpp)
+photogonio_link_modules(bench_read_images imaging)
+target_link_libraries(bench_read_images PRIVATE photogonio_opencv_codecs)
+set_target_properties(bench_read_images PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "photogonio/imaging/hdr.h"
 #include "photogonio/imaging/image_io.h"
 #include "photogonio/imaging/white_level.h"
 #include "support/test_support.h"

@@ -15,8 +15,9 @@ std::string frame_shape(const Image& i) {
 
 void require_same(const Image& a, const Image& b, const std::string& what) {
   if (!a.same_shape(b) || a.meta.row_offset != b.meta.row_offset)
-    throw InputError(b.meta.source, 0, what,
-                     "is " + frame_shape(b) + " but '" + a.meta.source + "' is " + frame_shape(a) + ": sizes differ");
+    throw InputError(
+        b.meta.source, 0, what,
+        "is " + frame_shape(b) + " but '" + a.meta.source + "' is " + frame_shape(a) + ": sizes differ");
 }
 
 }  // namespace

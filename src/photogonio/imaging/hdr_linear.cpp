@@ -50,8 +50,8 @@ Bracket validate(const std::vector<BracketFrame>& frames, const HdrOptions& opti
       const Image& d = *frames[k].dark;
       if (!d.same_shape(im) || d.meta.row_offset != im.meta.row_offset)
         throw InputError(d.meta.source, 0, "dark",
-                         "is " + size_text(d.width, d.height, d.channels) + " but its image '" + im.meta.source +
-                             "' is " + size_text(im.width, im.height, im.channels));
+                         "is " + size_text(d.width, d.height, d.channels) + " but its image '" +
+                             im.meta.source + "' is " + size_text(im.width, im.height, im.channels));
     }
     t[k] = im.meta.exposure_s;
     if (!std::isfinite(t[k]) || t[k] <= 0)

@@ -33,7 +33,8 @@ struct ImageMeta {
   // Why the data are taken as non-linear ("8-bit", "an sRGB ICC profile", ...); "" if linear.
   std::string nonlinear_reason;
   // The file's format ("tiff", "png", "jpeg", "exr", "raw", ...; "" unknown) and the bits of
-  // one stored sample (8, 16; 32 for float; 0 unknown): a bracket must not mix them.
+  // one stored sample (8, 16 — also for 12-bit data in 16-bit samples —, 32 for float; 0
+  // unknown): a bracket must not mix them.
   std::string format;
   int bit_depth = 0;
   // One name per channel ("r","g","b" for camera raw / RGB files, "y" for grey).

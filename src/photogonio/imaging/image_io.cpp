@@ -12,6 +12,7 @@
 
 #include "photogonio/core/error.h"
 #include "photogonio/core/output.h"
+#include "photogonio/imaging/band_cache.h"
 #include "photogonio/imaging/codecs.h"
 #include "photogonio/imaging/raw_decode.h"
 #include "photogonio/imaging/response_curve.h"
@@ -205,8 +206,13 @@ Image read_as_stored(const fs::path& path, const ReadOptions& options);
 
 }  // namespace
 
+bool is_band_readable(const fs::path& path) {
+  return classify(path) == Kind::kTiff && detail::parse_tiff(path).own_readable;
+}
+
 ImageHeader read_image_header(const fs::path& path, const ReadOptions& options) {
-  ImageHeader h = read_header_as_stored(path, options);
+  ImageHeader h = options.cache && !is_band_readable(path) ? options.cache->header(path, options)
+                                                           : read_header_as_stored(path, options);
   if (!h.meta.linear && options.response) {
     // the curve's checks (channels, codes) need the samples: they come with the read
     apply_response_meta(h.meta, options);
@@ -215,7 +221,9 @@ ImageHeader read_image_header(const fs::path& path, const ReadOptions& options) 
 }
 
 Image read_image(const fs::path& path, const ReadOptions& options) {
-  Image img = read_as_stored(path, options);
+  Image img;
+  if (!(options.cache && !is_band_readable(path) && options.cache->read(path, options, &img)))
+    img = read_as_stored(path, options);
   if (!img.meta.linear && options.response) linearise(img, *options.response);
   return img;
 }

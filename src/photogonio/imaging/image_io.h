@@ -21,6 +21,7 @@
 namespace photogonio::imaging {
 
 struct ResponseCurve;  // response_curve.h
+class BandCache;       // band_cache.h
 
 // How a camera raw file becomes linear data (LibRaw; docs/imaging.md lists the exact params).
 struct RawDecode {
@@ -44,6 +45,9 @@ struct ReadOptions {
   // A camera response curve: non-linear images (meta.linear == false) are linearised through
   // it as they are read (response_curve.h); linear images are left as they are. Not owned.
   const ResponseCurve* response = nullptr;
+  // Files that cannot be read band by band are decoded once into it and their bands served
+  // from it (band_cache.h). Not owned.
+  BandCache* cache = nullptr;
 };
 
 // The size and metadata of an image file without decoding its pixels (cheap for TIFF and raw;
@@ -58,6 +62,10 @@ struct ImageHeader {
 ImageHeader read_image_header(const std::filesystem::path& path, const ReadOptions& options = {});
 
 Image read_image(const std::filesystem::path& path, const ReadOptions& options = {});
+
+// Whether a band read of the file touches only the band's bytes (photogonio's TIFF reader),
+// from its first bytes and TIFF tags only (no decoding).
+bool is_band_readable(const std::filesystem::path& path);
 
 // Writes `image` as an uncompressed 16-bit TIFF (1 channel: grey; 3: RGB; other counts: grey
 // plus extra samples), atomically (core StagedFile: a failure leaves no file). Each sample is

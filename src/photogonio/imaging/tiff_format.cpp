@@ -445,7 +445,7 @@ ImageMeta tiff_meta(const fs::path& path, const TiffLayout& t, const ReadOptions
   // An 8-bit file is taken as tone-mapped unless photogonio wrote it; so is a file whose ICC
   // profile or EXIF colour space says it is gamma-encoded.
   m.format = "tiff";
-  m.bit_depth = t.significant_bits > 0 ? t.significant_bits : t.bits;
+  m.bit_depth = t.bits;  // the stored sample size (12-bit data in 16-bit samples: 16)
   m.linear = (t.bits != 8 || t.has_photogonio_description) && t.nonlinear_tag.empty();
   if (!m.linear) m.nonlinear_reason = t.nonlinear_tag.empty() ? "8-bit" : t.nonlinear_tag;
   if (!t.channel_names.empty())

@@ -14,6 +14,7 @@
 #include "photogonio/geometry/pixel_geometry.h"
 #include "photogonio/geometry/uncertainty.h"
 #include "photogonio/geometry/usable_region.h"
+#include "photogonio/imaging/band_cache.h"
 #include "photogonio/imaging/hdr.h"
 #include "photogonio/imaging/image_io.h"
 #include "photogonio/imaging/strip.h"
@@ -91,7 +92,7 @@ struct MergedStrip {
 // HDR-merges the bracket over a band of rows and averages the strip's rows per column.
 MergedStrip merged_strip(const LightCapture& cap, const Manifest& m, const RowBand& rows, int column_begin,
                          int column_end, int stride, const ExtractOptions& options,
-                         const std::map<fs::path, double>& white_levels) {
+                         const std::map<fs::path, double>& white_levels, imaging::BandCache* cache) {
   std::vector<imaging::BracketFile> files;
   for (std::size_t k = 0; k < cap.images.size(); ++k) {
     const auto& im = cap.images[k];
@@ -110,6 +111,7 @@ MergedStrip merged_strip(const LightCapture& cap, const Manifest& m, const RowBa
   read.row_begin = rows.begin;
   read.row_end = rows.end;
   if (m.response) read.response = &*m.response;
+  read.cache = cache;
   const auto hdr = imaging::merge_linear_files(files, h, read, options.chunk_rows);
   imaging::StripOptions so;
   so.row_begin = rows.begin;
@@ -154,24 +156,26 @@ std::string size_mismatch(const imaging::ImageHeader& h, const Manifest& m) {
 // a non-linear image without a response curve and a bracket mixing formats or bit depths are
 // refused.
 void check_images(const LightCapture& cap, const Manifest& m, std::size_t channels,
-                  std::vector<std::string>* names, std::map<fs::path, double>* white_levels) {
+                  std::vector<std::string>* names, std::map<fs::path, double>* white_levels,
+                  imaging::BandCache* cache) {
   std::optional<imaging::ImageHeader> first;
   for (std::size_t k = 0; k < cap.images.size(); ++k) {
     const auto& im = cap.images[k];
-    const auto stored = imaging::read_image_header(im.file);
+    imaging::ReadOptions ro;
+    ro.cache = cache;
+    const auto stored = imaging::read_image_header(im.file, ro);
     const std::string field = "lights[" + cap.id + "].images[" + std::to_string(k) + "]";
     if (!stored.meta.linear && !m.response)
-      throw InputError(im.file.string(), 0, field + ".file",
-                       "is a non-linear " + imaging::describe_format(stored.meta) + " (" +
-                           stored.meta.nonlinear_reason +
-                           "): its values are not proportional to the light; name a response curve in " +
-                           m.path.string() +
-                           " (response = \"crf.csv\", from photogonio calibrate response) or give "
-                           "linear images (camera raw, 16-bit linear TIFF, float EXR)");
+      throw InputError(
+          im.file.string(), 0, field + ".file",
+          "is a non-linear " + imaging::describe_format(stored.meta) + " (" + stored.meta.nonlinear_reason +
+              "): its values are not proportional to the light; name a response curve in " + m.path.string() +
+              " (response = \"crf.csv\", from photogonio calibrate response) or give "
+              "linear images (camera raw, 16-bit linear TIFF, float EXR)");
     if (first && (stored.meta.format != first->meta.format || stored.meta.bit_depth != first->meta.bit_depth))
       throw InputError(im.file.string(), 0, field + ".file",
-                       "is a " + imaging::describe_format(stored.meta) + " but " + cap.images.front().file.string() +
-                           " (lights[" + cap.id + "].images[0]) is a " +
+                       "is a " + imaging::describe_format(stored.meta) + " but " +
+                           cap.images.front().file.string() + " (lights[" + cap.id + "].images[0]) is a " +
                            imaging::describe_format(first->meta) +
                            ": a bracket must not mix formats or bit depths");
     if (!first) first = stored;
@@ -230,7 +234,9 @@ SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSum
   const std::size_t nch = m.camera ? m.camera->channel_count() : 0;
   std::vector<std::string> channel_names;
   std::map<fs::path, double> white_levels;
-  for (const auto& cap : m.lights) check_images(cap, m, nch, &channel_names, &white_levels);
+  // Files OpenCV or LibRaw decode are decoded once, their strips' rows kept (band_cache.h).
+  imaging::BandCache cache({{m.sample_rows.begin, m.sample_rows.end}, {m.reference_rows.begin, m.reference_rows.end}});
+  for (const auto& cap : m.lights) check_images(cap, m, nch, &channel_names, &white_levels, &cache);
   if (m.camera) channel_names = m.camera->channels;
   const std::size_t channels = channel_names.size();
   std::vector<double> ref_factor = m.reference.radiance_factor;
@@ -255,7 +261,7 @@ SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSum
     const geometry::Light& light = *lit_it;
 
     const MergedStrip sample =
-        merged_strip(cap, m, m.sample_rows, m.column_begin, m.column_end, stride, options, white_levels);
+        merged_strip(cap, m, m.sample_rows, m.column_begin, m.column_end, stride, options, white_levels, &cache);
     const StripGeometry gs = strip_geometry(m.setup, light_index, m.sample_rows, columns, m.angle_rows);
     if (gs.column != sample.profile.column)
       throw ComputeError("extract: the strip's columns and the geometry's columns differ");
@@ -266,7 +272,7 @@ SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSum
     std::vector<std::uint8_t> ref_bad(n, 0), ref_saturated(n, 0), ref_under(n, 0);
     if (m.reference.kind == ReferenceKind::kWhiteOnCylinder) {
       const MergedStrip ref =
-          merged_strip(cap, m, m.reference_rows, m.column_begin, m.column_end, stride, options, white_levels);
+          merged_strip(cap, m, m.reference_rows, m.column_begin, m.column_end, stride, options, white_levels, &cache);
       const StripGeometry gr = strip_geometry(m.setup, light_index, m.reference_rows, columns, m.angle_rows);
       for (std::size_t i = 0; i < n; ++i) {
         for (std::size_t c = 0; c < channels; ++c) {
@@ -282,7 +288,7 @@ SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSum
       // [PaperIV, Eq 3]: the tile's mean radiance over its box, its irradiance from its centre
       // and normal: E_tile ∝ cos(n_tile, L − P_tile) / |L − P_tile|².
       const int cb = m.reference.tile_column_begin, ce = m.reference.tile_column_end;
-      const MergedStrip ref = merged_strip(cap, m, m.reference_rows, cb, ce, 1, options, white_levels);
+      const MergedStrip ref = merged_strip(cap, m, m.reference_rows, cb, ce, 1, options, white_levels, &cache);
       const Eigen::Vector3d to_light = geometry::light_position_mm(light) - m.reference.tile_centre_mm;
       const double d2 = to_light.squaredNorm();
       const double cos_t = m.reference.tile_normal.dot(to_light.normalized());
@@ -414,10 +420,11 @@ SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSum
       const double centre = 0.5 * (m.reference_rows.begin + m.reference_rows.end - 1);
       for (std::uint8_t hit : builder.row(centre, columns).hit) ref_on_cylinder = ref_on_cylinder || hit;
       if (!ref_on_cylinder)
-        throw InputError(m.path.string(), 0, "regions.reference_rows",
-                         "the reference strip (" + region_text(m.reference_rows) +
-                             ") is off the cylinder: the setup (" + m.setup_source +
-                             ") puts none of its pixels on the cylinder's image; check the rows and the setup");
+        throw InputError(
+            m.path.string(), 0, "regions.reference_rows",
+            "the reference strip (" + region_text(m.reference_rows) + ") is off the cylinder: the setup (" +
+                m.setup_source +
+                ") puts none of its pixels on the cylinder's image; check the rows and the setup");
     }
     if (lit_columns == 0)
       throw ComputeError("extract: light '" + cap.id + "' (theta_deg = " + format_number(light.theta_deg) +
@@ -451,8 +458,8 @@ SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSum
         }
       }
     }
-    const std::size_t usable_count = static_cast<std::size_t>(
-        std::count_if(light_samples.begin(), light_samples.end(), [](const Sample& s) { return s.flags == 0; }));
+    const std::size_t usable_count = static_cast<std::size_t>(std::count_if(
+        light_samples.begin(), light_samples.end(), [](const Sample& s) { return s.flags == 0; }));
     if (usable_count < static_cast<std::size_t>(min_usable)) {
       std::size_t n_sat = 0, n_under = 0, n_out = 0;
       for (const Sample& s : light_samples) {
@@ -470,6 +477,7 @@ SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSum
                            "exposures, or lower min_usable_samples (extract --min-usable-samples)");
     }
     for (const Sample& s : light_samples) t.append(s);
+    for (const auto& im : cap.images) cache.drop(im.file);  // its dark frames serve other lights
     ++done;
     if (options.progress) options.progress(done, m.lights.size());
   }

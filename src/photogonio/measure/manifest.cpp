@@ -219,10 +219,9 @@ void parse_reference(const Fields& m, Manifest& out) {
   // A radiance factor is a fraction; a diffuse white above 1.5 is a percentage written as one.
   for (double v : r.radiance_factor)
     if (v > kMaxReferenceRadianceFactor)
-      f.fail("radiance_factor",
-             format_number(v) + " is above " + format_number(kMaxReferenceRadianceFactor) +
-                 ": a radiance factor is a fraction, not a percentage (for " + format_number(v) + " % write " +
-                 format_number(v / 100.0) + ")");
+      f.fail("radiance_factor", format_number(v) + " is above " + format_number(kMaxReferenceRadianceFactor) +
+                                    ": a radiance factor is a fraction, not a percentage (for " +
+                                    format_number(v) + " % write " + format_number(v / 100.0) + ")");
   if (r.kind == ReferenceKind::kFlatTile) {
     const auto c = f.numbers("centre_mm");
     if (c.size() != 3) f.fail("centre_mm", "must be [x, y, z] in mm (world frame)");

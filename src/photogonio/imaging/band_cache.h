@@ -1,0 +1,50 @@
+#pragma once
+// Decoding each file once: the row bands a job needs (extract: the sample and the reference
+// strips), kept from one decode of every file that cannot be read band by band (OpenCV's
+// formats: EXR, PNG, compressed TIFF; camera raw). photogonio's own TIFFs are not cached:
+// their band reads touch only the band's bytes. Memory stays bounded: the whole decoded image
+// lives only while its bands are copied out.
+//
+// Install it on ReadOptions::cache; read_image_header and read_image then serve those files
+// from it (a band inside one of the cached bands; any other band is read from the file).
+// Not thread-safe: one job at a time.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "photogonio/imaging/image.h"
+#include "photogonio/imaging/image_io.h"
+
+namespace photogonio::imaging {
+
+class BandCache {
+ public:
+  // Row bands [begin, end) of the source image to keep.
+  explicit BandCache(std::vector<std::pair<int, int>> bands) : bands_(std::move(bands)) {}
+
+  // The file's header as stored (no response curve applied); decodes the file once.
+  ImageHeader header(const std::filesystem::path& path, const ReadOptions& options);
+  // Rows [options.row_begin, options.row_end) as stored, when they lie inside a cached band;
+  // false otherwise (the caller reads the file).
+  bool read(const std::filesystem::path& path, const ReadOptions& options, Image* out);
+  // Forgets a file's bands.
+  void drop(const std::filesystem::path& path) { entries_.erase(path.string()); }
+  // How many times a file was decoded (for tests and the bench).
+  int decodes() const { return decodes_; }
+
+ private:
+  struct Entry {
+    ImageHeader header;
+    std::vector<Image> bands;
+    double black_override;  // the black level the samples were read with
+  };
+  Entry& fill(const std::filesystem::path& path, const ReadOptions& options);
+
+  std::vector<std::pair<int, int>> bands_;
+  std::map<std::string, Entry> entries_;
+  int decodes_ = 0;
+};
+
+}  // namespace photogonio::imaging
