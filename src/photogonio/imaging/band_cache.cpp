@@ -6,6 +6,8 @@
 
 #include <limits>
 
+#include "photogonio/imaging/white_level.h"
+
 namespace photogonio::imaging {
 
 namespace fs = std::filesystem;
@@ -39,6 +41,19 @@ BandCache::Entry& BandCache::fill(const fs::path& path, const ReadOptions& optio
   all.white_level_dn = std::numeric_limits<double>::quiet_NaN();
   Image full = read_image(path, all);
   ++decodes_;
+  if (!full.meta.white_level_stated && !std::isfinite(options.white_level_dn)) {
+    // The level from this one decode's histogram (white_level.h), as white_level_of_file would.
+    const double full_scale = full.meta.white_level_dn;
+    std::vector<std::uint64_t> counts(static_cast<std::size_t>(std::max(0.0, full_scale)) + 1, 0);
+    const double black = full.meta.black_level_dn;
+    for (float v : full.data) {
+      const double code = std::nearbyint(v + black);
+      if (code >= 0 && code < static_cast<double>(counts.size())) ++counts[static_cast<std::size_t>(code)];
+    }
+    const double level = white_level_from_histogram(counts);
+    if (std::isfinite(level)) full.meta.white_level_dn = level;
+    full.meta.white_level_stated = true;
+  }
   Entry e;
   e.black_override = options.black_level_dn;
   e.header.width = full.width;

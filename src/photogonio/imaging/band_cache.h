@@ -7,7 +7,8 @@
 //
 // Install it on ReadOptions::cache; read_image_header and read_image then serve those files
 // from it (a band inside one of the cached bands; any other band is read from the file).
-// Not thread-safe: one job at a time.
+// A file that states no white level gets it here from the same decode's histogram
+// (white_level.h; meta.white_level_stated is then true). Not thread-safe: one job at a time.
 #include <filesystem>
 #include <map>
 #include <string>
