@@ -15,8 +15,9 @@ std::string frame_shape(const Image& i) {
 
 void require_same(const Image& a, const Image& b, const std::string& what) {
   if (!a.same_shape(b) || a.meta.row_offset != b.meta.row_offset)
-    throw InputError(b.meta.source, 0, what,
-                     "is " + frame_shape(b) + " but '" + a.meta.source + "' is " + frame_shape(a) + ": sizes differ");
+    throw InputError(
+        b.meta.source, 0, what,
+        "is " + frame_shape(b) + " but '" + a.meta.source + "' is " + frame_shape(a) + ": sizes differ");
 }
 
 }  // namespace
@@ -57,7 +58,9 @@ std::vector<std::uint8_t> exposure_mask(const Image& image, const MaskOptions& o
   const double sat =
       std::isfinite(options.saturation_dn) ? options.saturation_dn : image.meta.saturation_dn();
   if (!std::isfinite(sat))
-    throw InputError(image.meta.source, 0, "white_level", "the saturation level is unknown; state it");
+    throw InputError(image.meta.source, 0, "sensor.saturation_dn",
+                     "the saturation level is unknown (the file records none, as float images do); "
+                     "state it as [sensor] saturation_dn");
   const float sat_threshold = static_cast<float>(options.saturation_fraction * sat);
   const float floor = static_cast<float>(options.underexposed_dn);
   std::vector<std::uint8_t> mask(image.data.size(), 0);

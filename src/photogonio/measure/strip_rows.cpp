@@ -1,5 +1,7 @@
 #include "photogonio/measure/strip_rows.h"
 
+#include "photogonio/imaging/band_cache.h"
+
 #include <cmath>
 #include <limits>
 
@@ -32,6 +34,9 @@ std::vector<LightStripRows> read_strip_rows(const Manifest& m, int chunk_rows) {
   h.saturation_dn = m.sensor.saturation_dn;
   h.underexposed_dn = m.sensor.underexposed_dn;
   std::vector<LightStripRows> out;
+  // Files OpenCV or LibRaw decode are decoded once for both bands (imaging/band_cache.h).
+  imaging::BandCache cache(
+      {{m.sample_rows.begin, m.sample_rows.end}, {m.reference_rows.begin, m.reference_rows.end}});
   for (const LightCapture& cap : m.lights) {
     std::vector<imaging::BracketFile> files;
     for (std::size_t k = 0; k < cap.images.size(); ++k) {
@@ -45,10 +50,13 @@ std::vector<LightStripRows> read_strip_rows(const Manifest& m, int chunk_rows) {
       imaging::ReadOptions read;
       read.row_begin = band->begin;
       read.row_end = band->end;
+      if (m.response) read.response = &*m.response;
+      read.cache = &cache;
       const auto mean = band_column_mean(imaging::merge_linear_files(files, h, read, chunk_rows));
       (band == &m.sample_rows ? r.sample : r.reference) = mean;
     }
     out.push_back(std::move(r));
+    for (const auto& im : cap.images) cache.drop(im.file);  // its dark frames serve other lights
   }
   return out;
 }
