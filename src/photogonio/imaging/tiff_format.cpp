@@ -25,7 +25,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
 // TIFF 6.0 tag numbers and field types.
 enum Tag : std::uint16_t {
   kImageWidth = 256,
