@@ -165,6 +165,45 @@ TEST(CaptureInitCli, GroupsByACsvAndFindsDarkFramesGivenApart) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
+// Dark frames listed in the grouping CSV with the light id "dark": their exposure_s must agree
+// with the one the file records (within 1 %), as an image's must; then they are matched to the
+// images like any dark frame.
+TEST(CaptureInitCli, ACsvRowMarksADarkFrameAndItsExposureIsChecked) {
+  const fs::path dir = simulate_small_capture("capinit_csv_dark");
+  const fs::path cap = dir / "cap", photos = dir / "photos";
+  fs::create_directories(photos);
+  std::string csv = "file,light_id,exposure_s\n", wrong = csv;
+  int k = 0;
+  for (const auto& e : fs::directory_iterator(cap)) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() != ".tif") continue;
+    const bool dark = name.rfind("dark", 0) == 0;
+    // "dark_0.04s.tif" / "L-20_0.04s.tif": the exposure between the last '_' and the 's'.
+    const std::string exposure = name.substr(name.rfind('_') + 1, name.size() - name.rfind('_') - 6);
+    const std::string renamed = "IMG_" + std::to_string(k++) + ".tif";
+    fs::copy_file(e.path(), photos / renamed);
+    const std::string light = dark ? "dark" : name.substr(0, name.find('_'));
+    csv += "photos/" + renamed + "," + light + "," + exposure + "\n";
+    wrong += "photos/" + renamed + "," + light + "," + (dark ? "9" : exposure) + "\n";
+  }
+  write_text(dir / "lights.csv", csv);
+  write_text(dir / "wrong.csv", wrong);
+  const std::string common = "capture init " + q(photos) + " --setup " + q(cap / "setup.toml") +
+                             " --reference-factor 0.9 --out " + q(dir / "m.toml") + " --lights-from ";
+  auto r = run_cli(common + q(dir / "lights.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string m = read_text(dir / "m.toml");
+  EXPECT_NE(m.find("3 dark frame(s)"), std::string::npos) << m;
+  EXPECT_EQ(m.find("dark = []"), std::string::npos) << m;
+  fs::remove(dir / "m.toml");
+  r = run_cli(common + q(dir / "wrong.csv"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("wrong.csv"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("exposure_s"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("dark frame"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "m.toml"));
+}
+
 TEST(CaptureInitCli, AMattSampleNeedsTheReferenceSaid) {
   // A Lambertian grey sample: both strips' profiles are a diffuse white's (up to noise), so the
   // profile cannot decide; --reference does.

@@ -64,7 +64,9 @@ ScannedImage read_scanned(const fs::path& file, const ScanOptions& options, cons
   return s;
 }
 
-// Grouping CSV: file → (light id, exposure_s or NaN), keyed by canonical path.
+// Grouping CSV: file → (light id, exposure_s or NaN), keyed by canonical path. The light id
+// "dark" marks a dark frame (its exposure_s for a file that records none).
+constexpr const char* kDarkLightId = "dark";
 struct CsvEntry {
   std::string light;
   double exposure_s = std::numeric_limits<double>::quiet_NaN();
@@ -85,10 +87,12 @@ std::map<std::string, CsvEntry> read_grouping(const fs::path& csv_path, const ge
     CsvEntry e;
     e.light = t.text(i, light_col);
     e.line = line;
-    bool known = false;
+    bool known = e.light == kDarkLightId;  // a dark frame (unless a light of the setup has that id)
     for (const auto& l : setup.lights) known = known || l.id == e.light;
     if (!known)
-      throw InputError(csv_path.string(), line, "light_id", "'" + e.light + "' is not a light of the setup");
+      throw InputError(csv_path.string(), line, "light_id",
+                       "'" + e.light + "' is not a light of the setup (nor \"" + kDarkLightId +
+                           "\", which marks a dark frame)");
     if (has_exposure && !t.text(i, t.column_index("exposure_s")).empty()) {
       e.exposure_s = t.number(i, "exposure_s");
       if (!(e.exposure_s > 0.0)) throw InputError(csv_path.string(), line, "exposure_s", "must be positive");
@@ -155,8 +159,16 @@ CaptureScan scan_capture(const ScanOptions& options, const geometry::Setup& setu
     if (!seen.insert(canonical_key(f)).second) return;
     (dark ? dark_files : photo_files).push_back(f);
   };
+  const auto csv_dark = [&](const fs::path& f) {
+    const auto it = csv.find(canonical_key(f));
+    if (it == csv.end() || it->second.light != kDarkLightId) return false;
+    for (const auto& l : setup.lights)
+      if (l.id == kDarkLightId) return false;
+    return true;
+  };
   for (const auto& p : options.photos)
-    for (const auto& f : expand(p, "PHOTO")) add(f, is_dark_name(f) && !csv.count(canonical_key(f)));
+    for (const auto& f : expand(p, "PHOTO"))
+      add(f, csv_dark(f) || (is_dark_name(f) && !csv.count(canonical_key(f))));
   for (const auto& p : options.darks)
     for (const auto& f : expand(p, "--dark")) add(f, true);
 
@@ -164,9 +176,24 @@ CaptureScan scan_capture(const ScanOptions& options, const geometry::Setup& setu
   scan.grouping = by_name ? "name" : options.lights_from;
   for (const auto& f : dark_files) {
     ScannedImage d = read_scanned(f, options, setup);
+    if (const auto it = csv.find(canonical_key(f)); it != csv.end() && csv_dark(f)) {
+      it->second.used = true;
+      const double stated = it->second.exposure_s;
+      if (std::isfinite(stated)) {
+        if (!(d.exposure_s > 0.0)) {
+          d.exposure_s = stated;
+          d.exposure_from_csv = true;
+        } else if (!same_exposure(stated, d.exposure_s)) {
+          throw InputError(options.lights_from, it->second.line, "exposure_s",
+                           "states " + format_number(stated) + " s for the dark frame " + f.string() +
+                               ", whose file records " + format_number(d.exposure_s) + " s");
+        }
+      }
+    }
     if (!(d.exposure_s > 0.0))
       throw InputError(f.string(), 0, "exposure_s",
-                       "the dark frame records no exposure time (dark frames are matched to images by it)");
+                       "the dark frame records no exposure time (dark frames are matched to images by it; "
+                       "give it in a --lights-from CSV row: file,dark,exposure_s)");
     scan.darks.push_back(std::move(d));
   }
   std::sort(scan.darks.begin(), scan.darks.end(),
