@@ -66,7 +66,12 @@ const std::vector<fs::path>& bracket_files() {
 
 std::vector<BracketFile> bracket() {
   std::vector<BracketFile> b;
-  for (const auto& p : bracket_files()) b.push_back({p, std::nan(""), {}});
+  for (const auto& p : bracket_files()) {
+    BracketFile f;
+    f.path = p;
+    f.exposure_s = std::nan("");
+    b.push_back(f);
+  }
   return b;
 }
 
