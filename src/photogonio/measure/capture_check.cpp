@@ -41,18 +41,8 @@ namespace {
 std::optional<RulerObservation> ruler_ticks(const Manifest& m, int chunk_rows) {
   if (!m.ruler || m.lights.empty()) return std::nullopt;
   const LightCapture& cap = m.lights.front();
-  std::vector<imaging::BracketFile> files;
-  for (std::size_t k = 0; k < cap.images.size(); ++k) {
-    const auto& im = cap.images[k];
-    files.push_back({im.file, im.exposure_s, im.dark, m.path.string(), im.line,
-                     "lights[" + cap.id + "].images[" + std::to_string(k) + "].dark"});
-  }
-  imaging::HdrOptions h;
-  h.noise.gain_e_per_dn = m.sensor.gain_e_per_dn;
-  h.noise.read_noise_dn = m.sensor.read_noise_dn;
-  h.saturation_fraction = m.sensor.saturation_fraction;
-  h.saturation_dn = m.sensor.saturation_dn;
-  h.underexposed_dn = m.sensor.underexposed_dn;
+  const std::vector<imaging::BracketFile> files = bracket_files(cap, m);
+  const imaging::HdrOptions h = hdr_options(m);
   imaging::ReadOptions read;
   read.row_begin = m.ruler->rows.begin;
   read.row_end = m.ruler->rows.end;

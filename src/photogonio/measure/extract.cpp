@@ -104,12 +104,7 @@ MergedStrip merged_strip(const LightCapture& cap, const Manifest& m, const RowBa
                      "lights[" + cap.id + "].images[" + std::to_string(k) + "].dark",
                      w == white_levels.end() ? std::numeric_limits<double>::quiet_NaN() : w->second});
   }
-  imaging::HdrOptions h;
-  h.noise.gain_e_per_dn = m.sensor.gain_e_per_dn;
-  h.noise.read_noise_dn = m.sensor.read_noise_dn;
-  h.saturation_fraction = m.sensor.saturation_fraction;
-  h.saturation_dn = m.sensor.saturation_dn;
-  h.underexposed_dn = m.sensor.underexposed_dn;
+  const imaging::HdrOptions h = hdr_options(m);
   imaging::ReadOptions read;
   read.row_begin = rows.begin;
   read.row_end = rows.end;

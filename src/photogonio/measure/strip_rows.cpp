@@ -26,24 +26,34 @@ std::vector<double> band_column_mean(const imaging::HdrResult& hdr) {
   return out;
 }
 
-std::vector<LightStripRows> read_strip_rows(const Manifest& m, int chunk_rows) {
+imaging::HdrOptions hdr_options(const Manifest& m) {
   imaging::HdrOptions h;
   h.noise.gain_e_per_dn = m.sensor.gain_e_per_dn;
   h.noise.read_noise_dn = m.sensor.read_noise_dn;
   h.saturation_fraction = m.sensor.saturation_fraction;
   h.saturation_dn = m.sensor.saturation_dn;
   h.underexposed_dn = m.sensor.underexposed_dn;
+  return h;
+}
+
+std::vector<imaging::BracketFile> bracket_files(const LightCapture& cap, const Manifest& m) {
+  std::vector<imaging::BracketFile> files;
+  for (std::size_t k = 0; k < cap.images.size(); ++k) {
+    const auto& im = cap.images[k];
+    files.push_back({im.file, im.exposure_s, im.dark, m.path.string(), im.line,
+                     "lights[" + cap.id + "].images[" + std::to_string(k) + "].dark"});
+  }
+  return files;
+}
+
+std::vector<LightStripRows> read_strip_rows(const Manifest& m, int chunk_rows) {
+  const imaging::HdrOptions h = hdr_options(m);
   std::vector<LightStripRows> out;
   // Files OpenCV or LibRaw decode are decoded once for both bands (imaging/band_cache.h).
   imaging::BandCache cache(
       {{m.sample_rows.begin, m.sample_rows.end}, {m.reference_rows.begin, m.reference_rows.end}});
   for (const LightCapture& cap : m.lights) {
-    std::vector<imaging::BracketFile> files;
-    for (std::size_t k = 0; k < cap.images.size(); ++k) {
-      const auto& im = cap.images[k];
-      files.push_back({im.file, im.exposure_s, im.dark, m.path.string(), im.line,
-                       "lights[" + cap.id + "].images[" + std::to_string(k) + "].dark"});
-    }
+    const std::vector<imaging::BracketFile> files = bracket_files(cap, m);
     LightStripRows r;
     r.light_id = cap.id;
     for (const auto* band : {&m.sample_rows, &m.reference_rows}) {

@@ -20,6 +20,12 @@ struct LightStripRows {
 // The per-column mean of a merged band (every row and channel of `hdr`).
 std::vector<double> band_column_mean(const imaging::HdrResult& hdr);
 
+// The HDR merge's options from the manifest's [sensor] noise model and thresholds.
+imaging::HdrOptions hdr_options(const Manifest& manifest);
+// A light's exposure bracket as the HDR merge reads it (the file, its exposure, its dark frames,
+// and where in the manifest they are stated, for error messages).
+std::vector<imaging::BracketFile> bracket_files(const LightCapture& capture, const Manifest& manifest);
+
 // Merges every light's bracket over the sample and the reference rows (as extract does).
 std::vector<LightStripRows> read_strip_rows(const Manifest& manifest, int chunk_rows = 256);
 
