@@ -8,6 +8,7 @@
 #include "bindings.h"
 #include "photogonio/brdf/model_list.h"
 #include "photogonio/brdf/registry.h"
+#include "photogonio/brdf/simd/deinterleave.h"
 
 namespace photogonio::python {
 namespace {
@@ -46,22 +47,12 @@ py::array_t<double, py::array::f_style> eval_model(const Model& model, const py:
     py::gil_scoped_release release;
     // Blocks of rows through one small batch: no allocation of the size of the input (whose
     // first touch costs more than the evaluation), and the batch stays in cache.
-    constexpr py::ssize_t kBlock = 16384;
+    constexpr py::ssize_t kBlock = 4096;
     brdf::DirectionBatch dirs;
     Eigen::Map<Eigen::ArrayXXd> f(op, n, channels);
     for (py::ssize_t first = 0; first < n; first += kBlock) {
       const py::ssize_t rows = std::min(kBlock, n - first);
-      dirs.resize(static_cast<std::size_t>(rows));
-      for (py::ssize_t i = 0; i < rows; ++i) {
-        const double* li = lp + 3 * (first + i);
-        const double* vi = vp + 3 * (first + i);
-        dirs.lx[i] = li[0];
-        dirs.ly[i] = li[1];
-        dirs.lz[i] = li[2];
-        dirs.vx[i] = vi[0];
-        dirs.vy[i] = vi[1];
-        dirs.vz[i] = vi[2];
-      }
+      brdf::simd::assign_interleaved(lp + 3 * first, vp + 3 * first, static_cast<std::size_t>(rows), dirs);
       model.eval(dirs, f.middleRows(first, rows));
     }
   }
