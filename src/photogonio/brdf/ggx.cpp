@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "photogonio/brdf/description.h"
 #include "photogonio/brdf/lobe_math.h"
 #include "photogonio/brdf/microfacet.h"
