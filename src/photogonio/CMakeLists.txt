@@ -18,6 +18,11 @@ photogonio_module(jobs DEPS core colour geometry measure fit gonio simulate rend
 # photogonio_link_modules (tests, benchmarks, fuzz targets), builds them.
 photogonio_plugin(codecs imaging/plugin/codecs_plugin.cpp LIBS photogonio_opencv_codecs)
 photogonio_plugin(evolve fit/plugin/evolve_plugin.cpp LIBS Pagmo::pagmo)
+# pagmo's algorithms hold Eigen vectors that libpagmo allocates with the system's malloc and the
+# plugin's inline destructors free: the plugin frees them the same way in every build (under
+# AddressSanitizer Eigen would otherwise switch to its own aligned allocator, whose free does
+# not match libpagmo's allocation).
+target_compile_definitions(photogonio_evolve PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
 
 # The one installed library: every module's objects.
 add_library(photogonio STATIC)
