@@ -52,7 +52,7 @@ DirectionBatch random_pairs(std::size_t n, unsigned seed) {
 }
 
 // Every model with a vector kernel, in each of its code paths (shared and per-channel lobes,
-// normalisations, Fresnel or not, camera-signal form).
+// normalisations, Fresnel or not, camera-signal form, GGX or Beckmann facets).
 const std::vector<std::string> kModels = {
     R"({"model":"lambert","params":{"kd":[0.1,0.5,0.9]}})",
     R"({"model":"phong","params":{"kd":[0.1,0.2,0.3],"ks":[0.2,0.3,0.1],"n":30}})",
@@ -72,6 +72,14 @@ const std::vector<std::string> kModels = {
     R"({"model":"ggx","params":{"kd":0,"f0":[0.04,0.5,0.9],"alpha_x":[0.01,0.2,0.9],"alpha_y":[0.3,0.05,1]}})",
     R"({"model":"abc","params":{"kd":[0.02,0.02,0.02],"A":[51,37,27],"B":10482,"C":0.82,"eta":2.2}})",
     R"({"model":"abc","params":{"kd":0,"A":[1,2,3],"B":[11,3000,8e6],"C":[0.03,1,2.6],"eta":[1.04,1.7,99]}})",
+    R"({"model":"lafortune","params":{"kd":0.2,"lobes":[{"ks":1,"cx":-1,"cy":-1,"cz":1,"n":30}]}})",
+    R"({"model":"lafortune","params":{"kd":[0.1,0.2,0.3],"lobes":[{"ks":[1,2,3],"cx":-1.1,"cy":-0.9,"cz":0.95,"n":12},)"
+    R"({"ks":[0.2,0.1,0.3],"cx":[0.5,-0.3,1.8],"cy":[0.4,-2,1],"cz":[0.1,1.5,2],"n":[1,80,1000]}]}})",
+    R"({"model":"lafortune","normalised":true,"params":{"kd":0,"lobes":[{"ks":[0.2,0.5,0.9],"cx":-1.2,"cz":0.9,"n":[2,40,400]}]}})",
+    R"({"model":"thin-film","params":{"kd":[0.03,0.12,0.09],"alpha":0.2,"d":350,"n_film":1.45,"n_substrate":2.4}})",
+    R"({"model":"thin-film","distribution":"beckmann","camera":"generic","spd":"D65","params":{"kd":0.05,"alpha":0.05,)"
+    R"("d":1500,"n_film":2.8,"n_substrate":1.3}})",
+    R"({"model":"thin-film","distribution":"beckmann","params":{"kd":0,"alpha":0.9,"d":0,"n_film":1.3,"n_substrate":2.6}})",
 };
 
 // The largest scaled difference max |simd − scalar| / (kRelative |scalar| + kAbsoluteFloor): ≤ 1
@@ -143,14 +151,16 @@ TEST_F(SimdKernels, BatchesShorterThanOneVector) {
 }
 
 // More channels than the scalar loops keep on the stack (ward's scalar loop then takes its
-// general path): 20 channels, per-channel lobes.
+// general path): 20 channels, per-channel lobes (lafortune: a per-channel lobe and a shared one).
 TEST_F(SimdKernels, TwentyChannels) {
   nlohmann::json ward = {{"model", "ward"}, {"channels", nlohmann::json::array()}};
   nlohmann::json abc = {{"model", "abc"}, {"channels", nlohmann::json::array()}};
+  nlohmann::json lafortune = {{"model", "lafortune"}, {"channels", nlohmann::json::array()}};
   std::vector<double> kd, ks, alpha, a, b, c, eta;
   for (int k = 0; k < 20; ++k) {
     ward["channels"].push_back("c" + std::to_string(k));
     abc["channels"].push_back("c" + std::to_string(k));
+    lafortune["channels"].push_back("c" + std::to_string(k));
     kd.push_back(0.01 * k);
     ks.push_back(0.05 + 0.01 * k);
     alpha.push_back(0.02 + 0.04 * k);
@@ -161,10 +171,13 @@ TEST_F(SimdKernels, TwentyChannels) {
   }
   ward["params"] = {{"kd", kd}, {"ks", ks}, {"alpha", alpha}};
   abc["params"] = {{"kd", kd}, {"A", a}, {"B", b}, {"C", c}, {"eta", eta}};
+  lafortune["params"] = {
+      {"kd", kd},
+      {"lobes", {{{"ks", ks}, {"cx", -1.0}, {"cy", -1.0}, {"cz", 1.0}, {"n", b}}, {{"ks", a}, {"n", 3.0}}}}};
   const DirectionBatch d = random_pairs(301, 13);
   for (const auto t : simd::available_targets()) {
     simd::force_target(t);
-    for (const auto* json : {&ward, &abc}) {
+    for (const auto* json : {&ward, &abc, &lafortune}) {
       const auto m = make_model(*json, "test");
       std::string where;
       EXPECT_LE(worst_scaled_difference(*m, d, where), 1.0)

@@ -9,6 +9,7 @@
 #include "photogonio/brdf/lobe_math.h"
 #include "photogonio/brdf/models.h"
 #include "photogonio/brdf/sampling.h"
+#include "photogonio/brdf/simd/kernels.h"
 #include "photogonio/brdf/specs.h"
 #include "photogonio/core/error.h"
 #include "photogonio/core/units.h"
@@ -33,31 +34,22 @@ class Lafortune final : public Model {
   }
 
   void eval(const DirectionBatch& d, Eigen::Ref<Eigen::ArrayXXd> f) const override {
+    const LobeTables t = lobe_tables();
+    const simd::LafortuneTables k{.lobes = lobes_,
+                                  .shape_shared = t.shape_shared.data(),
+                                  .kd = t.kd.data(),
+                                  .w = t.w.data(),
+                                  .cx = t.cx.data(),
+                                  .cy = t.cy.data(),
+                                  .cz = t.cz.data(),
+                                  .n = t.n.data()};
+    simd::lafortune(simd::pairs_of(d), k, simd::columns_of(f));
+  }
+  void eval_scalar(const DirectionBatch& d, Eigen::Ref<Eigen::ArrayXXd> f) const override {
     const std::size_t nc = channel_count();
-    const std::size_t per_lobe = normalised_ ? 4 : 5;
-    // Per lobe and channel: weight, cx, cy, cz, n; and whether the lobe's shape is shared.
-    std::vector<double> w(lobes_ * nc), cx(lobes_ * nc), cy(lobes_ * nc), cz(lobes_ * nc), n(lobes_ * nc);
-    std::vector<char> shape_shared(lobes_);
-    std::vector<double> kd(nc);
-    for (std::size_t c = 0; c < nc; ++c) kd[c] = value(0, c) / kPi;
-    for (std::size_t k = 0; k < lobes_; ++k) {
-      const std::size_t s = 1 + k * per_lobe;
-      const std::size_t s_cz = normalised_ ? s + 2 : s + 3, s_n = s_cz + 1,
-                        s_cy = normalised_ ? s + 1 : s + 2;
-      shape_shared[k] = !specs_[s + 1].per_channel && !specs_[s_cy].per_channel &&
-                        !specs_[s_cz].per_channel && !specs_[s_n].per_channel;
-      for (std::size_t c = 0; c < nc; ++c) {
-        const std::size_t j = k * nc + c;
-        cx[j] = value(s + 1, c);
-        cy[j] = value(s_cy, c);
-        cz[j] = value(s_cz, c);
-        n[j] = value(s_n, c);
-        w[j] = value(s, c);
-        // [PaperVII, Eq 10]: (n+2) / (2π max(|cx|, |cz|)^n).
-        if (normalised_)
-          w[j] *= (n[j] + 2.0) / (2.0 * kPi * std::pow(std::max(std::abs(cx[j]), std::abs(cz[j])), n[j]));
-      }
-    }
+    const LobeTables t = lobe_tables();
+    const auto &w = t.w, &cx = t.cx, &cy = t.cy, &cz = t.cz, &n = t.n, &kd = t.kd;
+    const auto& shape_shared = t.shape_shared;
     for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(d.size()); ++i) {
       const double lz = d.lz[i], vz = d.vz[i];
       if (!above(lz, vz)) {
@@ -111,6 +103,41 @@ class Lafortune final : public Model {
     double weight, cx, cy, cz, n;
   };
   // Lobe 0 at the channels' mean values, its weight with the normalisation applied.
+  // Per lobe and channel (entry k·C + c): weight (with the normalisation), cx, cy, cz, n; per
+  // lobe whether its shape is shared by every channel; kd/π per channel.
+  struct LobeTables {
+    std::vector<double> w, cx, cy, cz, n, kd;
+    std::vector<char> shape_shared;
+  };
+  LobeTables lobe_tables() const {
+    const std::size_t nc = channel_count();
+    const std::size_t per_lobe = normalised_ ? 4 : 5;
+    LobeTables t;
+    for (auto* v : {&t.w, &t.cx, &t.cy, &t.cz, &t.n}) v->resize(lobes_ * nc);
+    t.shape_shared.resize(lobes_);
+    t.kd.resize(nc);
+    for (std::size_t c = 0; c < nc; ++c) t.kd[c] = value(0, c) / kPi;
+    for (std::size_t k = 0; k < lobes_; ++k) {
+      const std::size_t s = 1 + k * per_lobe;
+      const std::size_t s_cz = normalised_ ? s + 2 : s + 3, s_n = s_cz + 1,
+                        s_cy = normalised_ ? s + 1 : s + 2;
+      t.shape_shared[k] = !specs_[s + 1].per_channel && !specs_[s_cy].per_channel &&
+                          !specs_[s_cz].per_channel && !specs_[s_n].per_channel;
+      for (std::size_t c = 0; c < nc; ++c) {
+        const std::size_t j = k * nc + c;
+        t.cx[j] = value(s + 1, c);
+        t.cy[j] = value(s_cy, c);
+        t.cz[j] = value(s_cz, c);
+        t.n[j] = value(s_n, c);
+        t.w[j] = value(s, c);
+        // [PaperVII, Eq 10]: (n+2) / (2π max(|cx|, |cz|)^n).
+        if (normalised_)
+          t.w[j] *=
+              (t.n[j] + 2.0) / (2.0 * kPi * std::pow(std::max(std::abs(t.cx[j]), std::abs(t.cz[j])), t.n[j]));
+      }
+    }
+    return t;
+  }
   Lobe0 lobe0() const {
     const std::size_t s = 1, s_cy = normalised_ ? s + 1 : s + 2, s_cz = normalised_ ? s + 2 : s + 3;
     Lobe0 l{mean_value(s), mean_value(s + 1), mean_value(s_cy), mean_value(s_cz), mean_value(s_cz + 1)};

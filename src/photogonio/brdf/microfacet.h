@@ -1,5 +1,5 @@
 #pragma once
-// Microfacet building blocks shared by cook-torrance, abc and ggx.
+// Microfacet building blocks shared by cook-torrance, abc, ggx and thin-film.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -49,6 +49,15 @@ inline double ggx_d(double hx, double hy, double hz, double ax, double ay) {
 // Smith Λ(w) = (−1 + √(1 + (αx² w_x² + αy² w_y²)/w_z²))/2 [Heitz2014, Eq 86].
 inline double ggx_lambda(double wx, double wy, double wz, double ax, double ay) {
   return 0.5 * (-1.0 + std::sqrt(1.0 + (ax * ax * wx * wx + ay * ay * wy * wy) / (wz * wz)));
+}
+
+// Beckmann Λ(a) = (erf(a) − 1)/2 + e^{−a²}/(2a√π), a = 1/(α tan θ) (Heitz 2014, Eq 72).
+inline double beckmann_lambda(double cos_theta, double alpha) {
+  const double c2 = cos_theta * cos_theta;
+  const double tan_theta = std::sqrt(std::max(0.0, 1.0 - c2)) / cos_theta;
+  if (!(tan_theta > 0.0)) return 0.0;
+  const double a = 1.0 / (alpha * tan_theta);
+  return 0.5 * (std::erf(a) - 1.0) + std::exp(-a * a) / (2.0 * a * std::sqrt(std::numbers::pi));
 }
 
 }  // namespace photogonio::brdf::detail

@@ -23,6 +23,7 @@
 #include "photogonio/brdf/microfacet.h"
 #include "photogonio/brdf/models.h"
 #include "photogonio/brdf/sampling.h"
+#include "photogonio/brdf/simd/kernels.h"
 #include "photogonio/brdf/specs.h"
 #include "photogonio/brdf/thin_film.h"
 #include "photogonio/colour/camera.h"
@@ -92,15 +93,6 @@ std::string read_text_option(const nlohmann::json& d, const std::string& key, co
   return d[key].get<std::string>();
 }
 
-// Beckmann Λ(a) = (erf(a) − 1)/2 + e^{−a²}/(2a√π), a = 1/(α tan θ) (Heitz 2014, Eq 72).
-double beckmann_lambda(double cos_theta, double alpha) {
-  const double c2 = cos_theta * cos_theta;
-  const double tan_theta = std::sqrt(std::max(0.0, 1.0 - c2)) / cos_theta;
-  if (!(tan_theta > 0.0)) return 0.0;
-  const double a = 1.0 / (alpha * tan_theta);
-  return 0.5 * (std::erf(a) - 1.0) + std::exp(-a * a) / (2.0 * a * std::sqrt(kPi));
-}
-
 // Spec order: kd, alpha, d, n_film, n_substrate.
 class ThinFilm final : public Model {
  public:
@@ -131,6 +123,22 @@ class ThinFilm final : public Model {
   }
 
   void eval(const DirectionBatch& dirs, Eigen::Ref<Eigen::ArrayXXd> f) const override {
+    const std::size_t nc = channel_count();
+    std::vector<double> kd(nc);
+    for (std::size_t c = 0; c < nc; ++c) kd[c] = value(0, c) / kPi;
+    const simd::ThinFilmTables t{.beckmann = beckmann_,
+                                 .alpha = value(1, 0),
+                                 .thickness_nm = value(2, 0),
+                                 .n_film = value(3, 0),
+                                 .n_substrate = value(4, 0),
+                                 .nu_first = spectral_->nu_first,
+                                 .nu_step = spectral_->nu_step,
+                                 .samples = static_cast<std::size_t>(spectral_->weights.rows()),
+                                 .weights = spectral_->weights.data(),
+                                 .kd = kd.data()};
+    simd::thin_film(simd::pairs_of(dirs), t, simd::columns_of(f));
+  }
+  void eval_scalar(const DirectionBatch& dirs, Eigen::Ref<Eigen::ArrayXXd> f) const override {
     const std::size_t nc = channel_count();
     const double alpha = value(1, 0), d_nm = value(2, 0), n1 = value(3, 0), n2 = value(4, 0);
     const double a2 = alpha * alpha;

@@ -60,6 +60,16 @@ struct WardTables {
 };
 void ward(const PairArrays& p, const WardTables& t, const ChannelColumns& out);
 
+// Lafortune (lafortune.cpp): f_c = kd_c + Σ_k w_kc max(0, cx l_x v_x + cy l_y v_y + cz l_z v_z)^n_kc,
+// kd with its 1/π, w with the normalisation. Lobe tables hold lobes × channels entries
+// (w[k · channels + c]); a lobe whose shape is shared reads cx, cy, cz, n at entry k · channels.
+struct LafortuneTables {
+  std::size_t lobes = 1;
+  const char* shape_shared;  // one flag per lobe
+  const double *kd, *w, *cx, *cy, *cz, *n;
+};
+void lafortune(const PairArrays& p, const LafortuneTables& t, const ChannelColumns& out);
+
 // Cook–Torrance (cook_torrance.cpp): f_c = kd_c + ks_c F D G/(cos⁴θh cosθi cosθr), kd and ks
 // with their 1/π; without Fresnel F = 1.
 struct CookTorranceTables {
@@ -85,6 +95,20 @@ struct AbcTables {
   const double *kd, *a, *b, *c, *eta;
 };
 void abc(const PairArrays& p, const AbcTables& t, const ChannelColumns& out);
+
+// Thin film (thin_film.cpp): f_c = kd_c + D G F_c(cos θ_d)/(4 cosθi cosθr), GGX or Beckmann D
+// with the separable Smith G, kd with its 1/π; F_c = Σ_i W(i, c) R(Φ_i) the film's Airy
+// reflectance (airy.h) in channel c, on the wavenumber grid ν_i = nu_first + i nu_step
+// (thin_film.h), cos Φ_i and sin Φ_i by rotation.
+struct ThinFilmTables {
+  bool beckmann = false;
+  double alpha, thickness_nm, n_film, n_substrate;
+  double nu_first, nu_step;  // 1/nm
+  std::size_t samples;       // wavenumbers
+  const double* weights;     // W(i, c) at weights[c · samples + i]
+  const double* kd;
+};
+void thin_film(const PairArrays& p, const ThinFilmTables& t, const ChannelColumns& out);
 
 // The instruction sets the kernels are compiled for and this CPU runs (best first; the
 // baseline's portable EMU128 last), their names ("AVX3" = AVX-512, "AVX2", "SSE4", "SSSE3",
