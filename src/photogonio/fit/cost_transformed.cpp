@@ -13,8 +13,8 @@ namespace photogonio::fit::detail {
 namespace {
 
 using Transform = double (*)(double f_cos);
-// One channel's Σ_k w_k (g_measured_k − g(f_k cos_k))² in one vector pass (cost_kernels.h), or
-// none (the scalar loop).
+// One channel's Σ_k w_k (g_measured_k − g(f_k cos_k))² in one vector pass (cost_kernels.h); the
+// transform g itself gives the measured side once and the residuals.
 using ChannelSum = double (*)(const double* g_measured, const double* f, const double* cos_theta_i,
                               const double* weight, std::size_t n);
 
@@ -31,21 +31,10 @@ class TransformedCost final : public CostFunction {
     const SampleSet& s = *s_;
     const Eigen::Index n = s.f_measured.rows(), nc = s.f_measured.cols();
     double total = 0.0;
-    if (channel_sum_ != nullptr) {
-      for (Eigen::Index c = 0; c < nc; ++c)
-        total += std::sqrt(channel_sum_(&g_measured_(0, c), &fe(0, c), s.cos_theta_i.data(), s.weight.data(),
-                                        static_cast<std::size_t>(n)) /
-                           weight_sum_);
-      return total;
-    }
-    for (Eigen::Index c = 0; c < nc; ++c) {
-      double acc = 0.0;
-      for (Eigen::Index k = 0; k < n; ++k) {
-        const double d = g_measured_(k, c) - g_(fe(k, c) * s.cos_theta_i(k));
-        acc += s.weight(k) * d * d;
-      }
-      total += std::sqrt(acc / weight_sum_);
-    }
+    for (Eigen::Index c = 0; c < nc; ++c)
+      total += std::sqrt(channel_sum_(&g_measured_(0, c), &fe(0, c), s.cos_theta_i.data(), s.weight.data(),
+                                      static_cast<std::size_t>(n)) /
+                         weight_sum_);
     return total;
   }
   Eigen::VectorXd residuals(const Eigen::ArrayXXd& fe) const override {
@@ -66,8 +55,7 @@ class TransformedCost final : public CostFunction {
   Eigen::ArrayXXd g_measured_;
 };
 
-CostInfo transformed_cost(CostKind kind, std::string definition, Transform g,
-                          ChannelSum channel_sum = nullptr) {
+CostInfo transformed_cost(CostKind kind, std::string definition, Transform g, ChannelSum channel_sum) {
   return {.kind = kind,
           .definition = std::move(definition),
           .factory = [g, channel_sum](const SampleSet& s, double w) {
@@ -78,8 +66,9 @@ CostInfo transformed_cost(CostKind kind, std::string definition, Transform g,
 }  // namespace
 
 CostInfo m1_cost() {
-  return transformed_cost(CostKind::m1, "sum_c sqrt(mean_p [(f_m - f_e) cos i]^2) [PaperVII, Eq 8]",
-                          [](double x) { return x; });
+  return transformed_cost(
+      CostKind::m1, "sum_c sqrt(mean_p [(f_m - f_e) cos i]^2) [PaperVII, Eq 8]", [](double x) { return x; },
+      simd::m1_weighted_sum);
 }
 
 CostInfo m2_cost() {
@@ -91,9 +80,9 @@ CostInfo m2_cost() {
 }
 
 CostInfo cbrt_cost() {
-  return transformed_cost(CostKind::cbrt,
-                          "sum_c sqrt(mean_p [cbrt(f_m cos i) - cbrt(f_e cos i)]^2) (Sun et al. 2018)",
-                          [](double x) { return std::cbrt(x); });
+  return transformed_cost(
+      CostKind::cbrt, "sum_c sqrt(mean_p [cbrt(f_m cos i) - cbrt(f_e cos i)]^2) (Sun et al. 2018)",
+      [](double x) { return std::cbrt(x); }, simd::cbrt_weighted_sum);
 }
 
 }  // namespace photogonio::fit::detail

@@ -10,4 +10,14 @@ namespace photogonio::fit::simd {
 double m2_weighted_sum(const double* g_measured, const double* f, const double* cos_theta_i,
                        const double* weight, std::size_t n);
 
+// One channel's sum of the m1 cost [PaperVII, Eq 8]: Σ_k w_k (g_k − f_k cos_k)², k < n, with
+// g_k = f_m cos of the measured values, in one pass over the model's values f.
+double m1_weighted_sum(const double* g_measured, const double* f, const double* cos_theta_i,
+                       const double* weight, std::size_t n);
+
+// One channel's sum of the cbrt cost [Sun2018]: Σ_k w_k (g_k − ∛(f_k cos_k))², k < n, with
+// g_k = ∛(f_m cos) of the measured values, in one pass over the model's values f.
+double cbrt_weighted_sum(const double* g_measured, const double* f, const double* cos_theta_i,
+                         const double* weight, std::size_t n);
+
 }  // namespace photogonio::fit::simd
