@@ -2,15 +2,19 @@
 // kernels of Model::eval (BM_<model>, dispatched to this CPU's best instruction set, or to the
 // one named by $PHOTOGONIO_SIMD_TARGET: AVX3, AVX2, SSE4, SSSE3, EMU128) and the scalar
 // reference loop (BM_<model>_scalar) in the same run. Times are process CPU time;
-// scripts/bench-brdf-numpy sets them against NumPy's vectorised evaluation of the same formulas.
+// scripts/bench-brdf-numpy sets them against NumPy's vectorised evaluation of the same formulas
+// (for thin-film with the channel weights that BM_thin_film writes to
+// $PHOTOGONIO_BENCH_FILM_WEIGHTS, default /tmp/photogonio_bench_film_weights.csv).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <random>
 
 #include "photogonio/brdf/registry.h"
 #include "photogonio/brdf/simd/kernels.h"
+#include "photogonio/brdf/thin_film.h"
 #include "photogonio/core/units.h"
 
 namespace {
@@ -66,6 +70,23 @@ void run(benchmark::State& state, const char* json, bool scalar) {
   state.SetLabel(scalar ? "scalar" : brdf::simd::active_target());
 }
 
+// The thin-film benchmark's channel weights W(i, c) on its wavenumber grid (camera "generic",
+// light A), one row per wavenumber: nu_per_nm, then one column per channel.
+void write_film_weights() {
+  const char* env = std::getenv("PHOTOGONIO_BENCH_FILM_WEIGHTS");
+  const brdf::SpectralChannels s("generic", "A");
+  std::ofstream out(env ? env : "/tmp/photogonio_bench_film_weights.csv");
+  out.precision(17);
+  out << "nu_per_nm";
+  for (const auto& c : s.channels) out << ',' << c;
+  out << '\n';
+  for (Eigen::Index i = 0; i < s.weights.rows(); ++i) {
+    out << s.nu_first + s.nu_step * static_cast<double>(i);
+    for (Eigen::Index c = 0; c < s.weights.cols(); ++c) out << ',' << s.weights(i, c);
+    out << '\n';
+  }
+}
+
 #define PHOTOGONIO_BRDF_BENCH(name, json)                                                     \
   void BM_##name(benchmark::State& s) { run(s, json, false); }                                \
   void BM_##name##_scalar(benchmark::State& s) { run(s, json, true); }                        \
@@ -90,5 +111,18 @@ PHOTOGONIO_BRDF_BENCH(
 PHOTOGONIO_BRDF_BENCH(
     abc, R"({"model":"abc","params":{"kd":[0.02,0.02,0.02],"A":[51,37,27],"B":10482,"C":0.82,"eta":2.2}})");
 PHOTOGONIO_BRDF_BENCH(ggx, R"({"model":"ggx","params":{"kd":[0.1,0.2,0.3],"f0":0.04,"alpha":0.2}})");
+
+// The simulator's blue-green film (docs/brdf.md), GGX, camera "generic" under light A: 201
+// wavenumbers per pair.
+constexpr const char* kThinFilm =
+    R"({"model":"thin-film","camera":"generic","spd":"A","params":{"kd":[0.03,0.12,0.09],"alpha":0.2,)"
+    R"("d":350,"n_film":1.45,"n_substrate":2.4}})";
+void BM_thin_film(benchmark::State& s) {
+  write_film_weights();
+  run(s, kThinFilm, false);
+}
+void BM_thin_film_scalar(benchmark::State& s) { run(s, kThinFilm, true); }
+BENCHMARK(BM_thin_film)->Unit(benchmark::kMillisecond)->MinTime(0.5)->MeasureProcessCPUTime();
+BENCHMARK(BM_thin_film_scalar)->Unit(benchmark::kMillisecond)->MinTime(0.5)->MeasureProcessCPUTime();
 
 }  // namespace

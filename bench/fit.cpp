@@ -1,5 +1,5 @@
 // Benchmarks of the fit module: an abc fit with `auto` on 6 lights × 500 columns; one abc + m2
-// cost evaluation on its samples (vector kernels, and the scalar loops), which
+// (m1, cbrt) cost evaluation on its samples (vector kernels, and the scalar loops), which
 // scripts/bench-cost-numpy sets against NumPy; the recovery trials of docs/fit.md (ga, auto,
 // nelder-mead from random starts); a ward fit with Nelder–Mead on the samples that
 // scripts/bench-fit-scipy hands to SciPy's Nelder–Mead. Cost and fit times are process CPU
@@ -64,11 +64,12 @@ void BM_AbcAuto_6Lights500Columns(benchmark::State& state) {
 }
 BENCHMARK(BM_AbcAuto_6Lights500Columns)->Unit(benchmark::kSecond)->Iterations(1);
 
-// The baseline of the fit above: one evaluation of the abc model and the m2 cost on the same
-// 3000 samples. The fit's time over (its evaluations × this) is the optimisers' own overhead.
-// Writes the samples to $PHOTOGONIO_BENCH_COST_SAMPLES (default
-// /tmp/photogonio_bench_cost_abc.csv), which scripts/bench-cost-numpy evaluates with NumPy.
-void BM_AbcM2CostEvaluation_6Lights500Columns(benchmark::State& state) {
+// One evaluation of the abc model and a cost on 6 lights × 500 columns (3000 samples), with the
+// vector kernels. For m2 this is the baseline of the fit above: the fit's time over (its
+// evaluations × this) is the optimisers' own overhead. Writes the samples to
+// $PHOTOGONIO_BENCH_COST_SAMPLES (default /tmp/photogonio_bench_cost_abc.csv), which
+// scripts/bench-cost-numpy evaluates with NumPy.
+void cost_evaluation(benchmark::State& state, fit::CostKind kind) {
   const auto truth = brdf::make_model(kRedPlastic);
   const auto table = red_plastic_6x500(*truth);
   const char* env = std::getenv("PHOTOGONIO_BENCH_COST_SAMPLES");
@@ -76,7 +77,7 @@ void BM_AbcM2CostEvaluation_6Lights500Columns(benchmark::State& state) {
   std::vector<std::size_t> rows(table.size());
   for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = i;
   const fit::SampleSet samples = fit::make_sample_set(table, rows);
-  const fit::Cost cost(fit::CostKind::m2, samples);
+  const fit::Cost cost(kind, samples);
   auto model = truth->clone();
   std::vector<double> p(truth->params().begin(), truth->params().end());
   Eigen::ArrayXXd f(static_cast<Eigen::Index>(samples.size()), 3);
@@ -90,17 +91,17 @@ void BM_AbcM2CostEvaluation_6Lights500Columns(benchmark::State& state) {
   state.counters["samples"] = static_cast<double>(samples.size());
   state.counters["cost"] = value;
 }
-BENCHMARK(BM_AbcM2CostEvaluation_6Lights500Columns)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime();
 
-// The same with the model's scalar reference loop (Model::eval_scalar) and the m2 sum in order
-// with std::log1p: what one cost evaluation cost before the vector kernels.
-void BM_AbcM2CostEvaluation_6Lights500Columns_scalar(benchmark::State& state) {
+// The same with the model's scalar reference loop (Model::eval_scalar) and the cost's sum in
+// order with the transform g from libm: what one cost evaluation cost before the vector kernels.
+template <class Transform>
+void cost_evaluation_scalar(benchmark::State& state, Transform g) {
   const auto truth = brdf::make_model(kRedPlastic);
   const auto table = red_plastic_6x500(*truth);
   std::vector<std::size_t> rows(table.size());
   for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = i;
   const fit::SampleSet s = fit::make_sample_set(table, rows);
-  const Eigen::ArrayXXd g_measured = (s.f_measured.colwise() * s.cos_theta_i).log1p();
+  const Eigen::ArrayXXd g_measured = (s.f_measured.colwise() * s.cos_theta_i).unaryExpr(g);
   const double weight_sum = s.weight.sum();
   auto model = truth->clone();
   std::vector<double> p(truth->params().begin(), truth->params().end());
@@ -110,11 +111,11 @@ void BM_AbcM2CostEvaluation_6Lights500Columns_scalar(benchmark::State& state) {
     p[6] *= 1.0 + 1e-12;
     model->set_params(p);
     model->eval_scalar(s.directions, f);
-    double total = 0.0;  // [PaperVII, Eq 9]
+    double total = 0.0;
     for (Eigen::Index c = 0; c < f.cols(); ++c) {
       double acc = 0.0;
       for (Eigen::Index k = 0; k < f.rows(); ++k) {
-        const double d = g_measured(k, c) - std::log1p(std::max(f(k, c) * s.cos_theta_i(k), -0.999999));
+        const double d = g_measured(k, c) - g(f(k, c) * s.cos_theta_i(k));
         acc += s.weight(k) * d * d;
       }
       total += std::sqrt(acc / weight_sum);
@@ -124,7 +125,37 @@ void BM_AbcM2CostEvaluation_6Lights500Columns_scalar(benchmark::State& state) {
   state.counters["samples"] = static_cast<double>(s.size());
   state.counters["cost"] = value;
 }
+
+// The cost transforms g of cost_transformed.cpp: m2 [PaperVII, Eq 9], m1 [PaperVII, Eq 8],
+// cbrt [Sun2018].
+constexpr auto m2_transform = [](double x) { return std::log1p(std::max(x, -0.999999)); };
+constexpr auto m1_transform = [](double x) { return x; };
+constexpr auto cbrt_transform = [](double x) { return std::cbrt(x); };
+
+void BM_AbcM2CostEvaluation_6Lights500Columns(benchmark::State& s) { cost_evaluation(s, fit::CostKind::m2); }
+void BM_AbcM2CostEvaluation_6Lights500Columns_scalar(benchmark::State& s) {
+  cost_evaluation_scalar(s, m2_transform);
+}
+void BM_AbcM1CostEvaluation_6Lights500Columns(benchmark::State& s) { cost_evaluation(s, fit::CostKind::m1); }
+void BM_AbcM1CostEvaluation_6Lights500Columns_scalar(benchmark::State& s) {
+  cost_evaluation_scalar(s, m1_transform);
+}
+void BM_AbcCbrtCostEvaluation_6Lights500Columns(benchmark::State& s) {
+  cost_evaluation(s, fit::CostKind::cbrt);
+}
+void BM_AbcCbrtCostEvaluation_6Lights500Columns_scalar(benchmark::State& s) {
+  cost_evaluation_scalar(s, cbrt_transform);
+}
+BENCHMARK(BM_AbcM2CostEvaluation_6Lights500Columns)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime();
 BENCHMARK(BM_AbcM2CostEvaluation_6Lights500Columns_scalar)
+    ->Unit(benchmark::kMicrosecond)
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_AbcM1CostEvaluation_6Lights500Columns)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_AbcM1CostEvaluation_6Lights500Columns_scalar)
+    ->Unit(benchmark::kMicrosecond)
+    ->MeasureProcessCPUTime();
+BENCHMARK(BM_AbcCbrtCostEvaluation_6Lights500Columns)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_AbcCbrtCostEvaluation_6Lights500Columns_scalar)
     ->Unit(benchmark::kMicrosecond)
     ->MeasureProcessCPUTime();
 
