@@ -251,10 +251,9 @@ HdrResult merge_linear_files(const std::vector<BracketFile>& files, const HdrOpt
     if (std::isfinite(f.exposure_s)) ro.exposure_s = f.exposure_s;
     if (std::isfinite(f.white_level_dn)) ro.white_level_dn = f.white_level_dn;
     headers.push_back(read_image_header(f.path, ro));
-    if (!headers.back().meta.white_level_stated && !std::isfinite(options.saturation_dn))
-      white[headers.size() - 1] = white_level_of_file(f.path, ro);
-    else if (std::isfinite(f.white_level_dn))
-      white[headers.size() - 1] = f.white_level_dn;
+    white[headers.size() - 1] = std::isfinite(f.white_level_dn)
+                                    ? f.white_level_dn
+                                    : unstated_white_level(f.path, headers.back(), options.saturation_dn, ro);
     const ImageHeader& h = headers.back();
     const ImageHeader& h0 = headers.front();
     if (h.width != h0.width || h.height != h0.height || h.channels != h0.channels)

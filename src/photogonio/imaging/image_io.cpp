@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <set>
 
 #include <opencv2/core.hpp>
@@ -14,6 +15,7 @@
 #include "photogonio/core/output.h"
 #include "photogonio/imaging/band_cache.h"
 #include "photogonio/imaging/codecs.h"
+#include "photogonio/imaging/exr_header.h"
 #include "photogonio/imaging/raw_decode.h"
 #include "photogonio/imaging/response_curve.h"
 #include "photogonio/imaging/tiff_format.h"
@@ -82,27 +84,18 @@ std::string format_name(const fs::path& path) {
   return "image";
 }
 
-Image read_opencv(const fs::path& path, const ReadOptions& o, const detail::TiffLayout* tiff) {
-  cv::Mat m;
-  try {
-    m = codecs::read(path.string(), cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    throw InputError(path.string(), 0, "", std::string("cannot decode the image (OpenCV: ") + e.what() + ")");
-  }
-  if (m.empty())
-    throw InputError(path.string(), 0, "",
-                     "cannot decode the image (truncated, corrupt or an unsupported format)");
-  const int ch = m.channels();
-  int row_end = 0;
-  check_band(path, o, m.rows, &row_end);
-  Image img(m.cols, row_end - o.row_begin, ch);
-  ImageMeta& meta = img.meta;
+// The metadata of an image that OpenCV decodes with samples of `depth` (CV_8U, CV_16U, CV_32F;
+// any other is an InputError), `ch` channels and `rows` rows, rows from o.row_begin kept; `tiff`
+// the layout of a TIFF our own reader declined (its tags are kept), else null.
+ImageMeta opencv_meta(const fs::path& path, int depth, int ch, int rows, const ReadOptions& o,
+                      const detail::TiffLayout* tiff) {
+  ImageMeta meta;
   meta.source = path.string();
   meta.row_offset = o.row_begin;
-  meta.source_height = m.rows;
+  meta.source_height = rows;
   double full_scale = std::numeric_limits<double>::quiet_NaN();
   bool stated_white = false;
-  switch (m.depth()) {
+  switch (depth) {
     case CV_8U:
       full_scale = 255;
       meta.linear = false;
@@ -146,7 +139,7 @@ Image read_opencv(const fs::path& path, const ReadOptions& o, const detail::Tiff
   if (std::isfinite(o.exposure_s)) meta.exposure_s = o.exposure_s;
   if (std::isfinite(o.black_level_dn)) meta.black_level_dn = o.black_level_dn;
   meta.white_level_dn = std::isfinite(o.white_level_dn) ? o.white_level_dn : full_scale;
-  meta.white_level_stated = stated_white || std::isfinite(o.white_level_dn) || m.depth() != CV_16U;
+  meta.white_level_stated = stated_white || std::isfinite(o.white_level_dn) || depth != CV_16U;
   if (meta.channel_names.size() != static_cast<std::size_t>(ch)) {
     meta.channel_names.clear();
     if (ch == 3)
@@ -158,10 +151,74 @@ Image read_opencv(const fs::path& path, const ReadOptions& o, const detail::Tiff
     else
       for (int c = 0; c < ch; ++c) meta.channel_names.push_back("c" + std::to_string(c));
   }
+  return meta;
+}
+
+// The header of a file OpenCV decodes, from the file's own header where photogonio can tell
+// what OpenCV will decode (a TIFF our reader declines: 8/16-bit integer or 32-bit float grey,
+// RGB or RGBA, chunky; an OpenEXR file of float R, G, B or Y channels), without decoding it;
+// nullopt otherwise (the caller decodes).
+std::optional<ImageHeader> opencv_header(const fs::path& path, const ReadOptions& o,
+                                         const detail::TiffLayout* tiff) {
+  int depth = -1, ch = 0, width = 0, height = 0;
+  if (tiff) {
+    const bool grey = tiff->photometric == 1 && tiff->channels == 1;
+    const bool rgb = tiff->photometric == 2 && (tiff->channels == 3 || tiff->channels == 4);
+    if (!(grey || rgb) || tiff->planar != 1) return std::nullopt;
+    if ((tiff->bits == 8 || tiff->bits == 16) && tiff->sample_format == 1)
+      depth = tiff->bits == 8 ? CV_8U : CV_16U;
+    else if (tiff->bits == 32 && tiff->sample_format == 3)
+      depth = CV_32F;
+    else
+      return std::nullopt;
+    ch = tiff->channels, width = tiff->width, height = tiff->height;
+  } else {
+    if (format_name(path) != "exr") return std::nullopt;
+    const auto exr = detail::read_exr_header(path);
+    if (!exr || !exr->all_float || exr->subsampled || !exr->single_part) return std::nullopt;
+    bool colour = false, luminance = false, other = false;
+    for (const std::string& c : exr->channels) {
+      if (c == "R" || c == "G" || c == "B")
+        colour = true;
+      else if (c == "Y")
+        luminance = true;
+      else
+        other = true;  // alpha, chroma, layers: left to the decoder
+    }
+    if (other || colour == luminance) return std::nullopt;
+    depth = CV_32F, ch = colour ? 3 : 1, width = exr->width, height = exr->height;
+  }
+  if (width <= 0 || height <= 0) return std::nullopt;
+  ReadOptions all = o;
+  all.row_begin = 0;
+  ImageHeader h;
+  h.width = width;
+  h.height = height;
+  h.channels = ch;
+  h.meta = opencv_meta(path, depth, ch, height, all, tiff);
+  h.band_readable = false;
+  return h;
+}
+
+Image read_opencv(const fs::path& path, const ReadOptions& o, const detail::TiffLayout* tiff) {
+  cv::Mat m;
+  try {
+    m = codecs::read(path.string(), cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    throw InputError(path.string(), 0, "", std::string("cannot decode the image (OpenCV: ") + e.what() + ")");
+  }
+  if (m.empty())
+    throw InputError(path.string(), 0, "",
+                     "cannot decode the image (truncated, corrupt or an unsupported format)");
+  const int ch = m.channels();
+  int row_end = 0;
+  check_band(path, o, m.rows, &row_end);
+  Image img(m.cols, row_end - o.row_begin, ch);
+  img.meta = opencv_meta(path, m.depth(), ch, m.rows, o, tiff);
   cv::Mat f;
   m.rowRange(o.row_begin, row_end).convertTo(f, CV_MAKETYPE(CV_32F, ch));
   // OpenCV gives BGR(A); photogonio keeps the file's RGB order.
-  const float black = static_cast<float>(meta.black_level_dn);
+  const float black = static_cast<float>(img.meta.black_level_dn);
   for (int y = 0; y < f.rows; ++y) {
     const float* src = f.ptr<float>(y);
     float* dst = img.row(y);
@@ -244,6 +301,9 @@ ImageHeader read_header_as_stored(const fs::path& path, const ReadOptions& optio
       h.band_readable = true;
       return h;
     }
+    if (auto h = opencv_header(path, options, &t)) return *h;
+  } else if (kind == Kind::kOpenCv) {
+    if (auto h = opencv_header(path, options, nullptr)) return *h;
   }
   ReadOptions all = options;
   all.row_begin = 0;

@@ -24,6 +24,18 @@ double white_level_from_histogram(const std::vector<std::uint64_t>& counts, cons
   return static_cast<double>(top);
 }
 
+double white_level_of_image(const Image& whole) {
+  const double full_scale = whole.meta.white_level_dn;
+  if (!std::isfinite(full_scale)) return std::numeric_limits<double>::quiet_NaN();
+  std::vector<std::uint64_t> counts(static_cast<std::size_t>(std::max(0.0, full_scale)) + 1, 0);
+  const double black = whole.meta.black_level_dn;
+  for (float v : whole.data) {
+    const double code = std::nearbyint(v + black);
+    if (code >= 0 && code < static_cast<double>(counts.size())) ++counts[static_cast<std::size_t>(code)];
+  }
+  return white_level_from_histogram(counts);
+}
+
 double white_level_of_file(const std::filesystem::path& path, const ReadOptions& options) {
   const ImageHeader h = read_image_header(path, options);
   if (h.meta.white_level_stated) return h.meta.white_level_dn;
@@ -44,6 +56,13 @@ double white_level_of_file(const std::filesystem::path& path, const ReadOptions&
   }
   const double level = white_level_from_histogram(counts);
   return std::isfinite(level) ? level : full_scale;
+}
+
+double unstated_white_level(const std::filesystem::path& file, const ImageHeader& header,
+                            double saturation_dn, const ReadOptions& options) {
+  if (header.meta.white_level_stated || std::isfinite(saturation_dn))
+    return std::numeric_limits<double>::quiet_NaN();
+  return white_level_of_file(file, options);
 }
 
 }  // namespace photogonio::imaging

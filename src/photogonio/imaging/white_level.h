@@ -24,9 +24,21 @@ struct PileUpOptions {
 double white_level_from_histogram(const std::vector<std::uint64_t>& counts,
                                   const PileUpOptions& options = {});
 
+// The pile-up's level (file codes) of a whole decoded image of a file that states no white
+// level (meta.white_level_dn its full scale, meta.black_level_dn subtracted); NaN when its
+// histogram ends in no pile-up.
+double white_level_of_image(const Image& whole);
+
 // Reads the whole file once (in bands, for photogonio's TIFF reader) and returns its white level
 // in file codes: the stated one when meta.white_level_stated, else the pile-up's, else the
 // full scale of its bit depth.
 double white_level_of_file(const std::filesystem::path& path, const ReadOptions& options = {});
+
+// The white level (file codes) a reader of `file` must be given so that its pixels saturate where
+// the file clips: NaN when `header` (the file's) states a level or the job sets a saturation level
+// (saturation_dn finite), else white_level_of_file's. The one rule of every HDR merge of files
+// (hdr.h), extract, the geometry check's strip rows and capture init.
+double unstated_white_level(const std::filesystem::path& file, const ImageHeader& header,
+                            double saturation_dn, const ReadOptions& options = {});
 
 }  // namespace photogonio::imaging

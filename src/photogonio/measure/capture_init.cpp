@@ -10,7 +10,10 @@
 #include "photogonio/geometry/batch_geometry.h"
 #include "photogonio/geometry/pixel_geometry.h"
 #include "photogonio/geometry/usable_region.h"
+#include "photogonio/imaging/band_cache.h"
 #include "photogonio/imaging/image_io.h"
+#include "photogonio/imaging/response_curve.h"
+#include "photogonio/imaging/white_level.h"
 #include "photogonio/measure/manifest_writer.h"
 #include "photogonio/measure/strip_rows.h"
 
@@ -212,6 +215,7 @@ nlohmann::json CaptureInitResult::summary() const {
           {"refined_check", refined_check ? geometry_check_json(*refined_check) : nlohmann::json(nullptr)},
           {"refined_setup",
            refined_setup.empty() ? nlohmann::json(nullptr) : nlohmann::json(refined_setup.string())},
+          {"decodes", decodes},
           {"warnings", warnings}};
 }
 
@@ -220,6 +224,20 @@ CaptureInitResult capture_init(const CaptureInitOptions& o) {
   const ReferenceFactor factor = parse_reference_factor(o.reference_factor);
   CaptureInitResult r;
   r.scan = scan_capture(o.scan, setup);
+  // Non-linear pictures (8-bit, an sRGB or gamma tag) are refused before anything is decoded:
+  // the manifest written names no response curve.
+  const auto require_linear = [](const ScannedImage& im) {
+    const imaging::ImageMeta& meta = im.header.meta;
+    if (!meta.linear)
+      throw InputError(im.file.string(), 0, "",
+                       "is a non-linear " + imaging::describe_format(meta) + " (" + meta.nonlinear_reason +
+                           "): its values are not proportional to the light; give linear images (camera raw, "
+                           "16-bit linear TIFF, float EXR), or linearise these with a response curve "
+                           "(photogonio calibrate response) named in a manifest (response = \"crf.csv\")");
+  };
+  for (const auto& sl : r.scan.lights)
+    for (const auto& im : sl.images) require_linear(im);
+  for (const auto& dark : r.scan.darks) require_linear(dark);
 
   const double centre_row = setup.camera.principal_y_px;
   const geometry::RowGeometry centre = geometry::row_geometry(setup, centre_row);
@@ -238,31 +256,79 @@ CaptureInitResult capture_init(const CaptureInitOptions& o) {
       r.cylinder_end = centre.column[k] + 1;
     }
 
+  // Files that cannot be read band by band (OpenCV's formats, camera raw) are decoded once
+  // (imaging/band_cache.h): each whole picture of the band search keeps the rows where the
+  // strips may lie before it is freed, the other files are decoded once the strips' rows are
+  // known. photogonio's own TIFFs are read band by band.
+  imaging::BandCache cache(std::vector<std::pair<int, int>>{});
+  imaging::ReadOptions whole;
+  whole.raw = o.scan.raw;
+  const auto read_whole = [&](const ScannedImage& im) {
+    if (!im.header.band_readable) return cache.decode(im.file, whole);
+    imaging::Image picture = read_rows(im.file, o.scan.raw);
+    // A file that states no white level: its pile-up, as imaging::unstated_white_level finds it.
+    if (!picture.meta.white_level_stated && !std::isfinite(o.sensor.saturation_dn)) {
+      const double level = imaging::white_level_of_image(picture);
+      if (std::isfinite(level)) picture.meta.white_level_dn = level;
+      picture.meta.white_level_stated = true;
+    }
+    return picture;
+  };
+  // The rows a band's strip may take once the bands of every light are intersected: its strip
+  // rows with kept_rows_slack rows on each side.
+  const auto strip_window = [&](const RowBand& band) {
+    RowBand s = band;
+    try {
+      s = strip_rows(band, centre_row, o.strips, "");
+    } catch (const InputError&) {
+    }
+    return std::pair<int, int>{std::max(0, s.begin - o.kept_rows_slack), s.end + o.kept_rows_slack};
+  };
+  // Keeps those rows of a whole picture in the cache; `bands`: the picture's own, when found.
+  const auto keep_strip_rows = [&](const ScannedImage& im, const imaging::Image& picture,
+                                   const DetectedBands* bands) {
+    if (im.header.band_readable) return;
+    try {
+      DetectedBands own;
+      if (!bands) own = detect_bands(picture, r.usable_first, r.usable_end, o.strips), bands = &own;
+      const auto [a, b] = bands_nearest(*bands, centre_row, im.file.string());
+      cache.keep(im.file, picture, {strip_window(a), strip_window(b)});
+    } catch (const InputError&) {
+      // no strips in this picture: its rows are decoded again when they are read
+    }
+  };
+
   // 1. Per light, the best-exposed image and its bands.
   for (std::size_t li = 0; li < r.scan.lights.size(); ++li) {
     const ScannedLight& sl = r.scan.lights[li];
     LightDetection d;
     d.id = sl.id;
     double best_fraction = 2.0;
+    const ScannedImage* best = nullptr;
     for (auto it = sl.images.rbegin(); it != sl.images.rend(); ++it) {
-      imaging::Image im = read_rows(it->file, o.scan.raw);
+      imaging::Image im = read_whole(*it);
       const double f =
           saturated_fraction(im, r.usable_first, r.usable_end, saturation_level(im.meta, o.sensor));
       if (f < best_fraction) {
+        if (best) keep_strip_rows(*best, d.picture, nullptr);  // passed over: too saturated
         best_fraction = f;
         d.picture = std::move(im);
         d.image = it->file;
         d.exposure_s = it->exposure_s;
+        best = &*it;
+      } else {
+        keep_strip_rows(*it, im, nullptr);
       }
       if (f <= o.max_saturated_fraction) break;
     }
     d.saturated_fraction = best_fraction;
     d.bands = detect_bands(d.picture, r.usable_first, r.usable_end, o.strips);
+    std::tie(d.above, d.below) = bands_nearest(d.bands, centre_row, d.image.string());
+    keep_strip_rows(*best, d.picture, &d.bands);
     // Only the preview needs the picture from here on: binned to about 1000 columns over the
     // cylinder (a 24-MP image is not held once per light).
     d.picture_bin = std::max(1, (r.cylinder_end - r.cylinder_first) / 1000);
     d.picture = bin_picture(d.picture, d.picture_bin);
-    std::tie(d.above, d.below) = bands_nearest(d.bands, centre_row, d.image.string());
     r.lights.push_back(std::move(d));
   }
 
@@ -280,12 +346,12 @@ CaptureInitResult capture_init(const CaptureInitOptions& o) {
   }
   const RowBand above_rows = strip_rows(above, centre_row, o.strips, r.lights[0].image.string());
   const RowBand below_rows = strip_rows(below, centre_row, o.strips, r.lights[0].image.string());
+  // The strips' rows of every file decoded from here on.
+  cache.set_bands({{above_rows.begin, above_rows.end}, {below_rows.begin, below_rows.end}});
 
   // 3. Per light and exposure: the columns where both strips are lit and unsaturated; the
   // strips' profiles in the best image against a diffuse white's.
   std::vector<std::uint8_t> good_all(static_cast<std::size_t>(width), 1);
-  const int band_begin = std::min(above_rows.begin, below_rows.begin);
-  const int band_end = std::max(above_rows.end, below_rows.end);
   double brightest = 0.0;
   bool unknown_saturation = false;
   for (std::size_t li = 0; li < r.lights.size(); ++li) {
@@ -295,29 +361,43 @@ CaptureInitResult capture_init(const CaptureInitOptions& o) {
     // under-exposure floor, as the HDR merge judges it) in at least one exposure.
     const int channels = d.picture.channels;
     StripProfile a, b;  // the strips in the best-exposed image
-    std::vector<std::uint8_t> ever_usable(static_cast<std::size_t>(band_end - band_begin) * width * channels,
-                                          0);
+    const auto samples = [&](const RowBand& strip) {
+      return static_cast<std::size_t>(strip.count()) * static_cast<std::size_t>(width) *
+             static_cast<std::size_t>(channels);
+    };
+    std::vector<std::uint8_t> usable_above(samples(above_rows), 0), usable_below(samples(below_rows), 0);
     for (const auto& im_info : sl.images) {
-      const imaging::Image band = read_rows(im_info.file, o.scan.raw, band_begin, band_end);
-      const double level = saturation_level(band.meta, o.sensor);
-      unknown_saturation = unknown_saturation || !std::isfinite(level);
-      for (float v : band.data) brightest = std::max(brightest, static_cast<double>(v));
-      if (im_info.file == d.image) {
-        a = strip_profile(band, above_rows, level);
-        b = strip_profile(band, below_rows, level);
-      }
-      for (std::size_t i = 0; i < band.data.size() && i < ever_usable.size(); ++i) {
-        const double v = band.data[i];
-        if (v < level && v >= o.sensor.underexposed_dn) ever_usable[i] = 1;
+      imaging::ReadOptions ro;
+      ro.raw = o.scan.raw;
+      ro.cache = &cache;
+      // Saturation at the level the HDR merge will judge it by (a white level the file does not
+      // state: its pile-up).
+      ro.white_level_dn = imaging::unstated_white_level(
+          im_info.file, imaging::read_image_header(im_info.file, ro), o.sensor.saturation_dn, ro);
+      for (const RowBand* strip : {&above_rows, &below_rows}) {
+        ro.row_begin = strip->begin;
+        ro.row_end = strip->end;
+        const imaging::Image band = imaging::read_image(im_info.file, ro);
+        const double level = saturation_level(band.meta, o.sensor);
+        unknown_saturation = unknown_saturation || !std::isfinite(level);
+        for (float v : band.data) brightest = std::max(brightest, static_cast<double>(v));
+        if (im_info.file == d.image) (strip == &above_rows ? a : b) = strip_profile(band, *strip, level);
+        std::vector<std::uint8_t>& ever_usable = strip == &above_rows ? usable_above : usable_below;
+        for (std::size_t i = 0; i < band.data.size() && i < ever_usable.size(); ++i) {
+          const double v = band.data[i];
+          if (v < level && v >= o.sensor.underexposed_dn) ever_usable[i] = 1;
+        }
       }
     }
     std::vector<std::uint8_t> good(static_cast<std::size_t>(width), 1);
-    for (const RowBand& strip : {above_rows, below_rows})
-      for (int y = strip.begin; y < strip.end; ++y)
+    for (const RowBand* strip : {&above_rows, &below_rows}) {
+      const std::vector<std::uint8_t>& ever_usable = strip == &above_rows ? usable_above : usable_below;
+      for (int y = 0; y < strip->count(); ++y)
         for (int c = 0; c < width; ++c)
           for (int ch = 0; ch < channels; ++ch)
-            if (!ever_usable[(static_cast<std::size_t>(y - band_begin) * width + c) * channels + ch])
+            if (!ever_usable[(static_cast<std::size_t>(y) * width + c) * channels + ch])
               good[static_cast<std::size_t>(c)] = 0;
+    }
     for (int c = 0; c < width; ++c) {
       const auto k = static_cast<std::size_t>(c);
       good_all[k] = good_all[k] && good[k] && c >= r.usable_first && c < r.usable_end;
@@ -479,7 +559,8 @@ CaptureInitResult capture_init(const CaptureInitOptions& o) {
 
   // 7. The geometry check on every light's merged strips, as extract will run it; with
   // refine_setup, the setup fitted to the pictures.
-  const std::vector<LightStripRows> strip_rows = read_strip_rows(found);
+  const std::vector<LightStripRows> strip_rows = read_strip_rows(found, 256, &cache);
+  r.decodes = cache.decodes();
   check_strips_not_swapped(found, strip_rows);
   r.geometry = check_geometry(found, strip_rows, o.geometry);
   const GeometryCheck* final_check = &r.geometry;

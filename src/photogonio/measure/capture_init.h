@@ -46,6 +46,10 @@ struct CaptureInitOptions {
   // The best-exposed image of a light: the longest exposure with at most this fraction of the
   // usable region's pixels saturated.
   double max_saturated_fraction = 0.02;
+  // A picture of the band search, decoded whole, keeps the rows of its strips and this many
+  // more on each side (the strips common to every light may lie a few rows off one light's)
+  // for the later reads, so that a file that cannot be read band by band is decoded once.
+  int kept_rows_slack = 32;
   SensorSettings sensor;  // saturation_fraction and underexposed_dn of the column check
   // The geometry check on the manifest found (geometry_check.h): a failure is an InputError
   // unless refine_setup, which fits the setup to the pictures (refine_setup.h) and points the
@@ -103,6 +107,9 @@ struct CaptureInitResult {
   std::optional<GeometryCheck> refined_check;  // with the refined setup
   std::filesystem::path refined_setup;         // where SETUP.refined.toml is to be written (empty: none)
   std::string refined_setup_text;
+  // Whole-file decodes of the files that cannot be read band by band (OpenCV's formats, camera
+  // raw): one per such file when every read was served from its one decode.
+  int decodes = 0;
   nlohmann::json summary() const;  // what --json prints
 };
 

@@ -94,16 +94,9 @@ struct MergedStrip {
 // HDR-merges the bracket over a band of rows and averages the strip's rows per column.
 MergedStrip merged_strip(const LightCapture& cap, const Manifest& m, const RowBand& rows, int column_begin,
                          int column_end, int stride, const ExtractOptions& options,
-                         const std::map<fs::path, double>& white_levels, imaging::BandCache* cache,
+                         const WhiteLevels& white_levels, imaging::BandCache* cache,
                          std::vector<double>* full_width_mean = nullptr) {
-  std::vector<imaging::BracketFile> files;
-  for (std::size_t k = 0; k < cap.images.size(); ++k) {
-    const auto& im = cap.images[k];
-    const auto w = white_levels.find(im.file);
-    files.push_back({im.file, im.exposure_s, im.dark, m.path.string(), im.line,
-                     "lights[" + cap.id + "].images[" + std::to_string(k) + "].dark",
-                     w == white_levels.end() ? std::numeric_limits<double>::quiet_NaN() : w->second});
-  }
+  const std::vector<imaging::BracketFile> files = bracket_files(cap, m, &white_levels);
   const imaging::HdrOptions h = hdr_options(m);
   imaging::ReadOptions read;
   read.row_begin = rows.begin;
@@ -155,8 +148,7 @@ std::string size_mismatch(const imaging::ImageHeader& h, const Manifest& m) {
 // a non-linear image without a response curve and a bracket mixing formats or bit depths are
 // refused.
 void check_images(const LightCapture& cap, const Manifest& m, std::size_t channels,
-                  std::vector<std::string>* names, std::map<fs::path, double>* white_levels,
-                  imaging::BandCache* cache) {
+                  std::vector<std::string>* names, WhiteLevels* white_levels, imaging::BandCache* cache) {
   std::optional<imaging::ImageHeader> first;
   for (std::size_t k = 0; k < cap.images.size(); ++k) {
     const auto& im = cap.images[k];
@@ -180,8 +172,7 @@ void check_images(const LightCapture& cap, const Manifest& m, std::size_t channe
     if (!first) first = stored;
     const imaging::ImageHeader& h = stored;
     // A file that states no white level: found once from its histogram (white_level.h).
-    if (!h.meta.white_level_stated && !std::isfinite(m.sensor.saturation_dn) && !white_levels->count(im.file))
-      (*white_levels)[im.file] = imaging::white_level_of_file(im.file);
+    add_unstated_white_level(im.file, h, m, ro, white_levels);
     if (h.width != m.setup.camera.width_px || h.height != m.setup.camera.height_px)
       throw InputError(im.file.string(), 0, field, size_mismatch(h, m));
     if (channels != 0 && static_cast<std::size_t>(h.channels) != channels)
@@ -232,7 +223,7 @@ SampleTable extract(const Manifest& m, const ExtractOptions& options, ExtractSum
     throw InputError("extract", 0, "quantity", "must be radiance_factor or brdf");
   const std::size_t nch = m.camera ? m.camera->channel_count() : 0;
   std::vector<std::string> channel_names;
-  std::map<fs::path, double> white_levels;
+  WhiteLevels white_levels;
   // Files OpenCV or LibRaw decode are decoded once, their strips' rows kept (band_cache.h).
   imaging::BandCache cache(
       {{m.sample_rows.begin, m.sample_rows.end}, {m.reference_rows.begin, m.reference_rows.end}});

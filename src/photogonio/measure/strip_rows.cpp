@@ -1,6 +1,7 @@
 #include "photogonio/measure/strip_rows.h"
 
 #include "photogonio/imaging/band_cache.h"
+#include "photogonio/imaging/white_level.h"
 
 #include <cmath>
 #include <limits>
@@ -36,37 +37,53 @@ imaging::HdrOptions hdr_options(const Manifest& m) {
   return h;
 }
 
-std::vector<imaging::BracketFile> bracket_files(const LightCapture& cap, const Manifest& m) {
+void add_unstated_white_level(const std::filesystem::path& file, const imaging::ImageHeader& header,
+                              const Manifest& m, const imaging::ReadOptions& read, WhiteLevels* levels) {
+  if (levels->count(file)) return;
+  const double level = imaging::unstated_white_level(file, header, m.sensor.saturation_dn, read);
+  if (std::isfinite(level)) (*levels)[file] = level;
+}
+
+std::vector<imaging::BracketFile> bracket_files(const LightCapture& cap, const Manifest& m,
+                                                const WhiteLevels* white_levels) {
   std::vector<imaging::BracketFile> files;
   for (std::size_t k = 0; k < cap.images.size(); ++k) {
     const auto& im = cap.images[k];
+    double white = std::numeric_limits<double>::quiet_NaN();
+    if (white_levels)
+      if (const auto w = white_levels->find(im.file); w != white_levels->end()) white = w->second;
     files.push_back({im.file, im.exposure_s, im.dark, m.path.string(), im.line,
-                     "lights[" + cap.id + "].images[" + std::to_string(k) + "].dark"});
+                     "lights[" + cap.id + "].images[" + std::to_string(k) + "].dark", white});
   }
   return files;
 }
 
-std::vector<LightStripRows> read_strip_rows(const Manifest& m, int chunk_rows) {
+std::vector<LightStripRows> read_strip_rows(const Manifest& m, int chunk_rows, imaging::BandCache* cache) {
   const imaging::HdrOptions h = hdr_options(m);
   std::vector<LightStripRows> out;
   // Files OpenCV or LibRaw decode are decoded once for both bands (imaging/band_cache.h).
-  imaging::BandCache cache(
+  imaging::BandCache own(
       {{m.sample_rows.begin, m.sample_rows.end}, {m.reference_rows.begin, m.reference_rows.end}});
+  if (!cache) cache = &own;
   for (const LightCapture& cap : m.lights) {
-    const std::vector<imaging::BracketFile> files = bracket_files(cap, m);
+    imaging::ReadOptions read;
+    if (m.response) read.response = &*m.response;
+    read.cache = cache;
+    // Each file's white level once, for both bands.
+    WhiteLevels white_levels;
+    for (const auto& im : cap.images)
+      add_unstated_white_level(im.file, imaging::read_image_header(im.file, read), m, read, &white_levels);
+    const std::vector<imaging::BracketFile> files = bracket_files(cap, m, &white_levels);
     LightStripRows r;
     r.light_id = cap.id;
     for (const auto* band : {&m.sample_rows, &m.reference_rows}) {
-      imaging::ReadOptions read;
       read.row_begin = band->begin;
       read.row_end = band->end;
-      if (m.response) read.response = &*m.response;
-      read.cache = &cache;
       const auto mean = band_column_mean(imaging::merge_linear_files(files, h, read, chunk_rows));
       (band == &m.sample_rows ? r.sample : r.reference) = mean;
     }
     out.push_back(std::move(r));
-    for (const auto& im : cap.images) cache.drop(im.file);  // its dark frames serve other lights
+    for (const auto& im : cap.images) cache->drop(im.file);  // its dark frames serve other lights
   }
   return out;
 }
