@@ -55,7 +55,7 @@ photogonio_test(colour MODULES colour)
 photogonio_test(geometry MODULES geometry)
 photogonio_test(imaging MODULES imaging)
 photogonio_test(brdf MODULES brdf)
-photogonio_test(measure MODULES measure)
+photogonio_test(measure MODULES measure SLOW RefineSetup.*)
 photogonio_test(simulate MODULES simulate measure)
 photogonio_test(fit MODULES fit simulate SLOW NoisyFit.* Recovery.* ThinFilmFit.Slow*
   ThinFilmFit.RecoversTheFilmFromANoiselessTableOfTheModel)

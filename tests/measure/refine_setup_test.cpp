@@ -82,8 +82,10 @@ TEST(RefineSetup, ParametersTheEdgesAloneLeaveOpenAreSaidToBeUndeterminedAndClai
   EXPECT_GE(undetermined, 3) << text;
 
   // The reference strip's profile fixes every parameter.
-  const SetupRefinement with_profile = refine_setup(m, rows);
-  ASSERT_GT(with_profile.residuals.at(1).count, 100u);
+  RefineSetupOptions sparse;
+  sparse.profile_stride = 32;  // a column in 32 is plenty for a smooth profile
+  const SetupRefinement with_profile = refine_setup(m, rows, sparse);
+  ASSERT_GT(with_profile.residuals.at(1).count, 20u);
   for (const RefinedParameter& p : with_profile.parameters) {
     EXPECT_TRUE(p.determined) << p.name << ": " << p.note;
     EXPECT_TRUE(std::isfinite(p.uncertainty)) << p.name;

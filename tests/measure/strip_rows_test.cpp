@@ -35,6 +35,17 @@ double peak(const std::vector<double>& v, double scale = 1.0) {
   return p;
 }
 
+// The largest relative difference of `got` × scale from `want` over the columns where both
+// are finite and `want` is at least a tenth of its peak.
+double largest_deviation(const std::vector<double>& got, const std::vector<double>& want, double scale) {
+  const double floor = 0.1 * peak(want);
+  double d = 0.0;
+  for (std::size_t c = 0; c < want.size(); ++c)
+    if (std::isfinite(got[c]) && std::isfinite(want[c]) && want[c] >= floor)
+      d = std::max(d, std::abs(got[c] * scale / want[c] - 1.0));
+  return d;
+}
+
 TEST(StripRows, APlainTiffThatClipsBelowFullScaleSaturatesAtItsPileUp) {
   const fs::path dir = test::temp_dir("strip-rows-clip");
   const fs::path cap = dir / "cap", clipped = dir / "clipped";
@@ -67,19 +78,31 @@ TEST(StripRows, APlainTiffThatClipsBelowFullScaleSaturatesAtItsPileUp) {
   const auto at_pile_up = read_strip_rows(load_manifest(clipped / "manifest.toml"));
   const auto at_full_scale = read_strip_rows(load_manifest(clipped / "full.toml"));
   ASSERT_EQ(original.size(), 2u);
+  const Manifest m = load_manifest(clipped / "manifest.toml");
+  int clipping = 0;
   for (std::size_t li = 0; li < original.size(); ++li) {
     for (const bool reference : {false, true}) {
+      // Whether the long exposure reaches the clip in these rows.
+      imaging::ReadOptions rows;
+      const RowBand& band = reference ? m.reference_rows : m.sample_rows;
+      rows.row_begin = band.begin;
+      rows.row_end = band.end;
+      const imaging::Image longest = imaging::read_image(m.lights[li].images.back().file, rows);
+      const bool clips = *std::max_element(longest.data.begin(), longest.data.end()) >= kClip;
+      clipping += clips;
       const auto& want = reference ? original[li].reference : original[li].sample;
       const auto& got = reference ? at_pile_up[li].reference : at_pile_up[li].sample;
       const auto& full = reference ? at_full_scale[li].reference : at_full_scale[li].sample;
       const std::string what = original[li].light_id + (reference ? " reference" : " sample");
       ASSERT_EQ(got.size(), want.size());
       // The peak (the short exposure's alone where the long one clips) within 5 % (its noise is
-      // a fraction of a percent); at full scale off by more than 10 %.
+      // a fraction of a percent); at full scale, where the long exposure clips, the clipped
+      // columns off by more than 10 %.
       EXPECT_NEAR(peak(got, 1.0 / kScale) / peak(want), 1.0, 0.05) << what;
-      EXPECT_GT(std::abs(peak(full, 1.0 / kScale) / peak(want) - 1.0), 0.1) << what;
+      if (clips) EXPECT_GT(largest_deviation(full, want, 1.0 / kScale), 0.1) << what;
     }
   }
+  EXPECT_GE(clipping, 1);
 }
 
 }  // namespace
