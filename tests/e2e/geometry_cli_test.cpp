@@ -5,8 +5,6 @@
 #include <fstream>
 #include <numbers>
 #include <set>
-#include <string>
-#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -190,9 +188,7 @@ TEST(CalibrateCli, ProjectorVirtualOrigin) {
 
 // A 16-bit PGM of the ruler seen by a pinhole camera with the closed forms (an independent
 // renderer): ticks 0.5 mm wide every 10°, 4× supersampled along the row.
-// A ruler every 10° of θ_S on the small setup's cylinder (800 × 60, f 2000 px, R 56 mm), seen
-// from `distance_mm`, 4 samples per pixel; `marks_deg`: further marks as dark as a tick.
-void write_ruler_pgm(const fs::path& p, double distance_mm, const std::vector<double>& marks_deg = {}) {
+void write_ruler_pgm(const fs::path& p, double distance_mm) {
   const int w = 800, h = 60;
   const double f = 2000.0, cx = 399.5, R = 56.0;
   std::string data;
@@ -206,9 +202,7 @@ void write_ruler_pgm(const fs::path& p, double distance_mm, const std::vector<do
         if (std::abs(q) <= 1) {
           const double ts = (std::asin(q) - a) * 180 / std::numbers::pi;
           const double nearest = std::round(ts / 10.0) * 10.0;
-          bool dark = std::abs(ts - nearest) * std::numbers::pi / 180 * R <= 0.25;
-          for (double m : marks_deg) dark = dark || std::abs(ts - m) * std::numbers::pi / 180 * R <= 0.25;
-          v = dark ? 0.05 : 0.85;
+          v = std::abs(ts - nearest) * std::numbers::pi / 180 * R <= 0.25 ? 0.05 : 0.85;
         }
         acc += v / 4;
       }

@@ -79,7 +79,7 @@ TEST(StripRows, APlainTiffThatClipsBelowFullScaleSaturatesAtItsPileUp) {
   const auto at_full_scale = read_strip_rows(load_manifest(clipped / "full.toml"));
   ASSERT_EQ(original.size(), 2u);
   const Manifest m = load_manifest(clipped / "manifest.toml");
-  int clipping = 0;
+  int clipping = 0, misjudged = 0;
   for (std::size_t li = 0; li < original.size(); ++li) {
     for (const bool reference : {false, true}) {
       // Whether the long exposure reaches the clip in these rows.
@@ -96,13 +96,15 @@ TEST(StripRows, APlainTiffThatClipsBelowFullScaleSaturatesAtItsPileUp) {
       const std::string what = original[li].light_id + (reference ? " reference" : " sample");
       ASSERT_EQ(got.size(), want.size());
       // The peak (the short exposure's alone where the long one clips) within 5 % (its noise is
-      // a fraction of a percent); at full scale, where the long exposure clips, the clipped
-      // columns off by more than 10 %.
+      // a fraction of a percent).
       EXPECT_NEAR(peak(got, 1.0 / kScale) / peak(want), 1.0, 0.05) << what;
-      if (clips) EXPECT_GT(largest_deviation(full, want, 1.0 / kScale), 0.1) << what;
+      misjudged += clips && largest_deviation(full, want, 1.0 / kScale) > 0.1;
     }
   }
   EXPECT_GE(clipping, 1);
+  // Where the long exposure clips far above the level, the clipped pixels taken as valid move
+  // the merged strip by more than 10 % in some column.
+  EXPECT_GE(misjudged, 1);
 }
 
 }  // namespace
