@@ -38,6 +38,18 @@ if(PHOTOGONIO_BUILD_TESTS)
     message(STATUS "photogonio: the Python tests are not registered: pytest is missing (python3-pytest)")
   else()
     file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
+    set(python_test_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PHOTOGONIO_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+    if(PHOTOGONIO_SANITIZE)
+      # An instrumented module in an uninstrumented interpreter: the AddressSanitizer runtime must
+      # be the first library loaded, with the C++ runtime beside it (its exception interceptors
+      # look for the real __cxa_throw when it starts), and the interpreter's own allocations,
+      # which it frees at exit or never, are not the module's leaks.
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                      OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                      OUTPUT_VARIABLE cxx_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+      string(APPEND python_test_env ";LD_PRELOAD=${asan_runtime}:${cxx_runtime};ASAN_OPTIONS=detect_leaks=0")
+    endif()
     foreach(t IN LISTS python_tests)
       get_filename_component(stem ${t} NAME_WE)
       string(REGEX REPLACE "^test_" "" area ${stem})
@@ -47,7 +59,7 @@ if(PHOTOGONIO_BUILD_TESTS)
         LABELS fast
         TIMEOUT 900
         SKIP_RETURN_CODE 5
-        ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PHOTOGONIO_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+        ENVIRONMENT "${python_test_env}")
     endforeach()
   endif()
 endif()

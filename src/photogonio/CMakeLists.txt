@@ -42,3 +42,8 @@ target_link_libraries(photogonio
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
   PRIVATE TBB::tbb Threads::Threads ${CMAKE_DL_LIBS} NLopt::nlopt_cxx hwy::hwy PkgConfig::LIBRAW photogonio_opencv)
 add_dependencies(photogonio photogonio_codecs photogonio_evolve)
+# A sanitized library's objects call the sanitizers' runtimes: whatever links it (the installed
+# package's consumers too) links them.
+if(PHOTOGONIO_SANITIZE)
+  target_link_options(photogonio INTERFACE -fsanitize=address,undefined)
+endif()
