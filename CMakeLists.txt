@@ -14,13 +14,15 @@ endif()
 option(PHOTOGONIO_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(PHOTOGONIO_BUILD_TESTS "Build the tests" ON)
 option(PHOTOGONIO_BUILD_BENCH "Build the benchmarks (make bench turns them on)" OFF)
-# A unity build compiles each target's sources in batches of eight, so the headers every file
-# includes are parsed, instantiated and optimised once per batch rather than once per file.
-# Off for quick incremental work on one file (-DPHOTOGONIO_UNITY=OFF).
+# A unity build compiles each target's sources in batches (PHOTOGONIO_UNITY_BATCH files; 0 = the
+# whole target in one), so the headers every file includes are parsed, instantiated and optimised
+# once per batch rather than once per file. Off for quick incremental work on one file
+# (-DPHOTOGONIO_UNITY=OFF).
 option(PHOTOGONIO_UNITY "Compile each target's sources in batches (unity build)" ON)
+set(PHOTOGONIO_UNITY_BATCH 0 CACHE STRING "Source files per unity batch (0: one batch per target)")
 if(PHOTOGONIO_UNITY)
   set(CMAKE_UNITY_BUILD ON)
-  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE ${PHOTOGONIO_UNITY_BATCH})
 endif()
 option(PHOTOGONIO_FUZZ "Build the libFuzzer targets of fuzz/ (clang; make fuzz turns them on)" OFF)
 

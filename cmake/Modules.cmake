@@ -35,11 +35,14 @@ function(photogonio_module name)
   # and dispatched at run time): without the precompiled header (the kernels set the target
   # per function), outside the unity batches (each kernel re-includes itself once per target
   # through hwy/foreach_target.h), and without contraction into fused multiply-adds, so that a
-  # kernel rounds as the scalar loop it mirrors.
+  # kernel rounds as the scalar loop it mirrors. The instruction sets: the baseline, SSE4, AVX2
+  # and AVX-512; not SSSE3, whose CPUs without SSE4 (Core 2 before 2008, Atom before 2013) run
+  # the baseline kernel, which saves compiling every kernel a fifth time.
   file(GLOB simd_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/simd/*.cpp)
   if(simd_sources)
     set_source_files_properties(${simd_sources} PROPERTIES SKIP_PRECOMPILE_HEADERS ON
-                                SKIP_UNITY_BUILD_INCLUSION ON COMPILE_OPTIONS -ffp-contract=off)
+                                SKIP_UNITY_BUILD_INCLUSION ON COMPILE_OPTIONS -ffp-contract=off
+                                COMPILE_DEFINITIONS HWY_DISABLED_TARGETS=HWY_SSSE3)
     list(APPEND sources ${simd_sources})
   endif()
   set(target photogonio_${name})

@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "e2e/geometry_rows.h"
 #include "photogonio/core/csv.h"
 #include "support/test_support.h"
 
@@ -21,6 +22,7 @@ namespace photogonio {
 namespace {
 namespace fs = std::filesystem;
 using test::q;
+using test::theta_s_of_row;
 
 struct SetupValues {
   double distance_mm = 650.0, focal_px = 9850.0, principal_x_px = 1203.5, yaw_deg = 0.1;
@@ -39,18 +41,6 @@ std::string setup_toml(const SetupValues& v) {
   for (double t : v.theta_l_deg)
     s << "[[light]]\nid = \"L" << t << "\"\ntheta_deg = " << t << "\ndistance_mm = 1922.0\n";
   return s.str();
-}
-
-std::map<int, double> theta_s_of_row(const fs::path& setup, int row, const fs::path& out) {
-  const auto r = test::run_cli("geometry " + q(setup) + " --row " + std::to_string(row) + " --out " + q(out) +
-                               " --quiet --force");
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  const CsvTable t = read_csv(out);
-  std::map<int, double> m;
-  const std::size_t c = t.column_index("column"), s = t.column_index("theta_s_deg");
-  for (std::size_t i = 0; i < t.row_count(); ++i)
-    if (t.text(i, s) != "nan" && !t.text(i, s).empty()) m[static_cast<int>(t.number(i, c))] = t.number(i, s);
-  return m;
 }
 
 // The columns extract finds usable (not flagged outside_usable) for some light of a capture.

@@ -13,6 +13,7 @@
 
 #include "photogonio/core/csv.h"
 #include "photogonio/core/provenance.h"
+#include "e2e/geometry_rows.h"
 #include "support/test_support.h"
 
 namespace photogonio {
@@ -32,19 +33,7 @@ std::string setup_toml(double radius_mm, double distance_mm, double focal_px, do
 }
 
 using test::q;
-
-// θ_S per column of one row of a setup, through `photogonio geometry` (NaN columns left out).
-std::map<int, double> theta_s_of_row(const fs::path& setup, int row, const fs::path& out) {
-  const auto r = test::run_cli("geometry " + q(setup) + " --row " + std::to_string(row) + " --out " + q(out) +
-                               " --quiet --force");
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  const CsvTable t = read_csv(out);
-  std::map<int, double> m;
-  const std::size_t c = t.column_index("column"), s = t.column_index("theta_s_deg");
-  for (std::size_t i = 0; i < t.row_count(); ++i)
-    if (t.text(i, s) != "nan" && !t.text(i, s).empty()) m[static_cast<int>(t.number(i, c))] = t.number(i, s);
-  return m;
-}
+using test::theta_s_of_row;
 
 // Rows where the angles are compared: in the ruler band and in the reference strip.
 constexpr int kRows[] = {4, 24};

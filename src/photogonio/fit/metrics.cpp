@@ -4,17 +4,11 @@
 #include <cmath>
 
 #include "photogonio/colour/difference.h"
+#include "photogonio/core/statistics.h"
 
 namespace photogonio::fit {
 
 namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 double mean(const std::vector<double>& v) {
   double s = 0.0;
@@ -66,10 +60,10 @@ Metrics compute_metrics(const SampleSet& s, const Eigen::ArrayXXd& fe,
     }
     ColourErrors ce;
     ce.de00_mean = mean(de);
-    ce.de00_median = median(de);
+    ce.de00_median = de.empty() ? 0.0 : median(de);
     ce.de00_max = *std::max_element(de.begin(), de.end());
     ce.duv_mean = mean(duv);
-    ce.duv_median = median(duv);
+    ce.duv_median = duv.empty() ? 0.0 : median(duv);
     ce.duv_max = *std::max_element(duv.begin(), duv.end());
     m.colour = ce;
   }

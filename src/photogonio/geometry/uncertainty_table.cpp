@@ -9,20 +9,11 @@
 
 #include "photogonio/core/csv.h"
 #include "photogonio/core/error.h"
+#include "photogonio/core/statistics.h"
 #include "photogonio/geometry/batch_geometry.h"
 #include "photogonio/geometry/usable_region.h"
 
 namespace photogonio::geometry {
-
-namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
 
 UncertaintyTable uncertainty_table(const Setup& setup, const SetupSigmas& sigmas,
                                    const UncertaintyTableOptions& o) {
@@ -93,13 +84,14 @@ UncertaintyTable uncertainty_table(const Setup& setup, const SetupSigmas& sigmas
     const auto mx = [](const std::vector<double>& v) {
       return v.empty() ? std::nan("") : *std::max_element(v.begin(), v.end());
     };
-    summary << setup.lights[j].id << " (" << us.size() << " usable columns): u(theta_S) median " << median(us)
-            << " max " << mx(us) << "; u(inplane_i) median " << median(ui) << " max " << mx(ui)
-            << "; u(inplane_r) median " << median(ur) << " max " << mx(ur) << " deg\n";
+    summary << setup.lights[j].id << " (" << us.size() << " usable columns): u(theta_S) median "
+            << upper_median(us) << " max " << mx(us) << "; u(inplane_i) median " << upper_median(ui)
+            << " max " << mx(ui) << "; u(inplane_r) median " << upper_median(ur) << " max " << mx(ur)
+            << " deg\n";
     if (!mc)
-      summary << "  worst-case linear sum: theta_S median " << median(ls) << " max " << mx(ls)
-              << "; inplane_i median " << median(li) << " max " << mx(li) << "; inplane_r median "
-              << median(lr) << " max " << mx(lr) << " deg\n";
+      summary << "  worst-case linear sum: theta_S median " << upper_median(ls) << " max " << mx(ls)
+              << "; inplane_i median " << upper_median(li) << " max " << mx(li) << "; inplane_r median "
+              << upper_median(lr) << " max " << mx(lr) << " deg\n";
   }
   if (left_out)
     csv.comment("columns left out: " + std::to_string(left_out) + " (a perturbation misses the cylinder)");

@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "photogonio/core/error.h"
+#include "photogonio/core/statistics.h"
 #include "photogonio/imaging/hdr.h"
 #include "photogonio/core/units.h"
 
@@ -14,14 +15,6 @@ namespace photogonio::imaging {
 
 namespace {
 
-
-double median_of(std::vector<double> v) {
-  const std::size_t n = v.size();
-  std::nth_element(v.begin(), v.begin() + n / 2, v.end());
-  const double hi = v[n / 2];
-  if (n % 2) return hi;
-  return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + n / 2));
-}
 
 struct Moments {
   double mean = kNaN, sd = kNaN;
@@ -50,11 +43,11 @@ std::vector<char> select_rows(const std::vector<double>& v, const StripOptions& 
   std::vector<char> keep(v.size(), 1);
   if (v.size() < 3 || o.method == RowAverage::kMean) return keep;
   if (o.method == RowAverage::kMedianMad) {
-    const double med = median_of(v);
+    const double med = median(v);
     std::vector<double> dev(v.size());
     for (std::size_t i = 0; i < v.size(); ++i) dev[i] = std::abs(v[i] - med);
     // 1.4826·MAD estimates σ for normal data ([Rousseeuw1993, Eq 1] with b = 1.4826).
-    const double sigma = 1.4826 * median_of(dev);
+    const double sigma = 1.4826 * median(dev);
     if (sigma > 0)
       for (std::size_t i = 0; i < v.size(); ++i) keep[i] = dev[i] <= o.clip_sigma * sigma;
     return keep;

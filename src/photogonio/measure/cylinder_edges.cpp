@@ -5,6 +5,8 @@
 
 #include <Eigen/Dense>
 
+#include "photogonio/core/statistics.h"
+
 namespace photogonio::measure {
 namespace {
 
@@ -22,12 +24,6 @@ double profile_peak(const std::vector<double>& v) {
     if (ok) best = std::max(best, s / 5.0);
   }
   return best;
-}
-
-double median(std::vector<double> x) {
-  if (x.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::nth_element(x.begin(), x.begin() + static_cast<long>(x.size() / 2), x.end());
-  return x[x.size() / 2];
 }
 
 }  // namespace
@@ -55,7 +51,7 @@ std::optional<double> measure_silhouette(const std::vector<double>& profile_in, 
     if (!std::isfinite(v[i])) return std::nullopt;
     outside.push_back(v[i]);
   }
-  const double background = median(outside);
+  const double background = upper_median(outside);
   // The inside level, a line through the columns beyond the step, extrapolated to it.
   const int fit_begin = k + 3, fit_end = k + 10;  // inclusive
   Eigen::MatrixXd a(fit_end - fit_begin + 1, 2);

@@ -5,17 +5,11 @@
 #include <string>
 
 #include "photogonio/core/error.h"
+#include "photogonio/core/statistics.h"
 
 namespace photogonio::measure {
 
 namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const std::size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
-  return v[mid];
-}
 
 // The channels' mean at (x, y).
 double grey(const imaging::Image& im, int x, int y) {
@@ -42,7 +36,7 @@ DetectedBands detect_bands(const imaging::Image& image, int column_begin, int co
   for (int y = 0; y < h; ++y) {
     for (int x = column_begin; x < column_end; ++x)
       cur[static_cast<std::size_t>(x - column_begin)] = grey(image, x, y);
-    out.row_signal[static_cast<std::size_t>(y)] = median(cur);
+    out.row_signal[static_cast<std::size_t>(y)] = upper_median(cur);
     if (y > 0) {
       // Relative steps of the columns where either row holds a signal above the noise floor.
       std::vector<double> steps;
@@ -51,11 +45,13 @@ DetectedBands detect_bands(const imaging::Image& image, int column_begin, int co
         const double m = std::max(prev[k], cur[k]);
         if (m > 1e-6) steps.push_back(std::abs(cur[k] - prev[k]) / m);
       }
-      out.edge_step.push_back(steps.size() < 3 ? 0.0 : median(steps));
+      out.edge_step.push_back(steps.size() < 3 ? 0.0 : upper_median(steps));
     }
     std::swap(prev, cur);
   }
-  out.edge_threshold = std::max(options.min_edge_step, options.noise_factor * median(out.edge_step));
+  out.edge_threshold =
+      std::max(options.min_edge_step,
+               options.noise_factor * (out.edge_step.empty() ? 0.0 : upper_median(out.edge_step)));
   auto edge = [&](int boundary) {
     return out.edge_step[static_cast<std::size_t>(boundary)] > out.edge_threshold;
   };
@@ -74,7 +70,7 @@ DetectedBands detect_bands(const imaging::Image& image, int column_begin, int co
   std::vector<double> band_signal;
   for (const auto& r : runs) {
     std::vector<double> s(out.row_signal.begin() + r.begin, out.row_signal.begin() + r.end);
-    band_signal.push_back(median(s));
+    band_signal.push_back(s.empty() ? 0.0 : upper_median(s));
     brightest = std::max(brightest, band_signal.back());
   }
   for (std::size_t i = 0; i < runs.size(); ++i)

@@ -12,6 +12,7 @@
 #include "photogonio/render/comparison.h"
 #include "photogonio/render/image_output.h"
 #include "photogonio/render/mitsuba_export.h"
+#include "photogonio/render/number_text.h"
 
 namespace photogonio::render {
 
@@ -93,12 +94,6 @@ SceneError standin_scene_error(std::shared_ptr<const brdf::Model> model, const S
 }
 
 namespace {
-
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", x);
-  return buf;
-}
 
 Eigen::Vector3d to_blender(const Eigen::Vector3d& p) { return {p.x(), -p.z(), p.y()}; }
 
@@ -567,11 +562,11 @@ std::string blender_script(const StandInFit& fit, const Scene& scene, const Colo
     << "# Material: " << o.material_description << "\n"
     << "# Stand-in: " << fit.mapping << "\n"
     << "# Stand-in error: relative L2 error over all pairs of directions of f cos(theta_i) cos(theta_r) = "
-    << num(fit.relative_error) << " (" << num(100.0 * fit.relative_error) << " %)"
+    << text_9g(fit.relative_error) << " (" << text_9g(100.0 * fit.relative_error) << " %)"
     << (fit.exact ? "; exact mapping" : "") << ";\n"
     << "#   in this scene (photogonio's renders of the model and of the stand-in, " << se.width << " x "
-    << se.height << " px, " << se.spp << " spp): mean CIEDE2000 " << num(se.delta_e00_mean)
-    << ", 95th percentile " << num(se.delta_e00_p95) << ".\n"
+    << se.height << " px, " << se.spp << " spp): mean CIEDE2000 " << text_9g(se.delta_e00_mean)
+    << ", 95th percentile " << text_9g(se.delta_e00_p95) << ".\n"
     << "# Colour: the colours are " << o.colour_space << " (Blender's scene-linear Rec.709 primaries);\n"
     << "#   view transform Standard (the sRGB transfer), exposure log2(1 / the scene's white).\n"
     << "# Geometry: photogonio's (x, y, z) is Blender's (x, -z, y) (+Y up becomes +Z up).\n"

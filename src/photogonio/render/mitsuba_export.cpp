@@ -9,26 +9,23 @@
 #include "photogonio/core/error.h"
 #include "photogonio/core/units.h"
 #include "photogonio/render/image_output.h"
+#include "photogonio/render/number_text.h"
 #include "photogonio/render/test_object.h"
 
 namespace photogonio::render {
 namespace {
 
-std::string num(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", x);
-  return buf;
-}
-
 std::string rgb_value(const std::vector<double>& v) {
   // One output channel (a grey model) is written as equal r, g, b.
-  if (v.size() == 1) return num(v[0]) + ", " + num(v[0]) + ", " + num(v[0]);
+  if (v.size() == 1) return text_9g(v[0]) + ", " + text_9g(v[0]) + ", " + text_9g(v[0]);
   std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + text_9g(v[i]);
   return s;
 }
 
-std::string vec3(const Eigen::Vector3d& v) { return num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()); }
+std::string vec3(const Eigen::Vector3d& v) {
+  return text_9g(v.x()) + ", " + text_9g(v.y()) + ", " + text_9g(v.z());
+}
 
 std::string pad(int n) { return std::string(static_cast<std::size_t>(std::max(0, n)), ' '); }
 
@@ -91,7 +88,7 @@ std::string mitsuba_bsdf_xml(const MitsubaStandIn& s, const std::string& id, int
     x << pad(in) << "<bsdf type=\"roughconductor\"" << attr << ">\n"
       << pad(in + 2) << "<string name=\"distribution\" value=\"" << distribution_name(s.distribution)
       << "\"/>\n"
-      << pad(in + 2) << "<float name=\"alpha\" value=\"" << num(s.alpha) << "\"/>\n";
+      << pad(in + 2) << "<float name=\"alpha\" value=\"" << text_9g(s.alpha) << "\"/>\n";
     if (s.unit_fresnel) {
       x << pad(in + 2) << "<string name=\"material\" value=\"none\"/>\n";
     } else {
@@ -104,7 +101,7 @@ std::string mitsuba_bsdf_xml(const MitsubaStandIn& s, const std::string& id, int
   };
   if (b.has_diffuse && b.has_specular) {
     x << pad(indent) << "<bsdf type=\"blendbsdf\"" << id_attr << ">\n"
-      << pad(indent + 2) << "<float name=\"weight\" value=\"" << num(b.weight) << "\"/>\n";
+      << pad(indent + 2) << "<float name=\"weight\" value=\"" << text_9g(b.weight) << "\"/>\n";
     diffuse(indent + 2, "");    // first nested BSDF: weight 1 − w
     conductor(indent + 2, "");  // second: weight w
     x << pad(indent) << "</bsdf>\n";
@@ -168,8 +165,8 @@ MitsubaScene mitsuba_scene(const StandInFit& fit, const MitsubaSceneOptions& o) 
     << "     Material: " << xml_comment_text(o.material_description) << "\n"
     << "     Stand-in: " << xml_comment_text(fit.mapping) << "\n"
     << "     Stand-in error: relative L2 error over all pairs of directions of f cos(theta_i) cos(theta_r),\n"
-    << "     |(f_mitsuba - f_model) cos cos| / |f_model cos cos| = " << num(fit.relative_error) << " ("
-    << num(100.0 * fit.relative_error) << " %)" << (fit.exact ? "; exact mapping" : "") << ".\n"
+    << "     |(f_mitsuba - f_model) cos cos| / |f_model cos cos| = " << text_9g(fit.relative_error) << " ("
+    << text_9g(100.0 * fit.relative_error) << " %)" << (fit.exact ? "; exact mapping" : "") << ".\n"
     << "     Colour: the rgb values are " << xml_comment_text(o.colour_space)
     << "; use an RGB variant (scalar_rgb, llvm_rgb) to render them as given.\n"
     << "     Geometry: world +Y up, camera on +Z as `photogonio render`; f_mitsuba is Mitsuba's\n"
@@ -183,7 +180,7 @@ MitsubaScene mitsuba_scene(const StandInFit& fit, const MitsubaSceneOptions& o) 
     << "  </integrator>\n";
   const Eigen::Vector3d target = scene.camera.position + scene.camera.forward;
   x << "  <sensor type=\"perspective\">\n"
-    << "    <float name=\"fov\" value=\"" << num(fov_y_deg) << "\"/>\n"
+    << "    <float name=\"fov\" value=\"" << text_9g(fov_y_deg) << "\"/>\n"
     << "    <string name=\"fov_axis\" value=\"y\"/>\n"
     << "    <transform name=\"to_world\">\n"
     << "      <lookat origin=\"" << vec3(scene.camera.position) << "\" target=\"" << vec3(target)
@@ -251,16 +248,16 @@ MitsubaScene mitsuba_scene(const StandInFit& fit, const MitsubaSceneOptions& o) 
   }
   for (const auto& l : scene.point_lights) {
     x << "  <emitter type=\"point\">\n"
-      << "    <point name=\"position\" x=\"" << num(l.position.x()) << "\" y=\"" << num(l.position.y())
-      << "\" z=\"" << num(l.position.z()) << "\"/>\n"
+      << "    <point name=\"position\" x=\"" << text_9g(l.position.x()) << "\" y=\""
+      << text_9g(l.position.y()) << "\" z=\"" << text_9g(l.position.z()) << "\"/>\n"
       << "    <rgb name=\"intensity\" value=\"" << rgb_value(l.intensity) << "\"/>\n"
       << "  </emitter>\n";
   }
   for (const auto& l : scene.directional_lights) {
     const Eigen::Vector3d travel = -l.direction;  // Mitsuba: the direction the light travels in
     x << "  <emitter type=\"directional\">\n"
-      << "    <vector name=\"direction\" x=\"" << num(travel.x()) << "\" y=\"" << num(travel.y()) << "\" z=\""
-      << num(travel.z()) << "\"/>\n"
+      << "    <vector name=\"direction\" x=\"" << text_9g(travel.x()) << "\" y=\"" << text_9g(travel.y())
+      << "\" z=\"" << text_9g(travel.z()) << "\"/>\n"
       << "    <rgb name=\"irradiance\" value=\"" << rgb_value(l.irradiance) << "\"/>\n"
       << "  </emitter>\n";
   }
