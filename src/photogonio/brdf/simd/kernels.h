@@ -1,7 +1,7 @@
 #pragma once
 // Vector evaluation of the models' formulas over a batch of direction pairs (Highway, one kernel
 // per file: <model>_simd.cpp), compiled for several instruction sets and chosen at run time for
-// the CPU (SSE2 baseline build; SSSE3, SSE4, AVX2, AVX-512 kernels). Each kernel computes the
+// the CPU (SSE2 baseline build; SSE4, AVX2, AVX-512 kernels). Each kernel computes the
 // same expressions in the same order as its model's scalar loop (compiled without contraction
 // into fused multiply-adds), so that only exp and log differ: Highway's Exp (≤ 1 ULP) and Log
 // (≤ 4 ULP) replace libm's, and x^y = exp(y ln x).
@@ -111,7 +111,7 @@ struct ThinFilmTables {
 void thin_film(const PairArrays& p, const ThinFilmTables& t, const ChannelColumns& out);
 
 // The instruction sets the kernels are compiled for and this CPU runs (best first; the
-// baseline's portable EMU128 last), their names ("AVX3" = AVX-512, "AVX2", "SSE4", "SSSE3",
+// baseline's portable EMU128 last), their names ("AVX3" = AVX-512, "AVX2", "SSE4",
 // "EMU128"), and the one the kernels dispatch to now.
 std::vector<std::int64_t> available_targets();
 std::string target_name(std::int64_t target);
