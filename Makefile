@@ -36,8 +36,12 @@ bench: deps
 	cmake --build $(BUILD) -j $(JOBS)
 	bash scripts/run-benchmarks $(BUILD)
 
+# The whole suite under ASan and UBSan in build-asan/. The bad-input catalogue runs in one process
+# (its fixture built once); under ctest each case would build it again through the sanitized CLI.
 sanitize:
-	$(MAKE) test BUILD=build-asan CMAKE_FLAGS="-DPHOTOGONIO_SANITIZE=ON -DPHOTOGONIO_PCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo"
+	$(MAKE) build BUILD=build-asan CMAKE_FLAGS="-DPHOTOGONIO_SANITIZE=ON -DPHOTOGONIO_PCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo"
+	cd build-asan && ctest --output-on-failure -j $(JOBS) --timeout 1800 -E '^Cases/BadInputCatalogue[.]'
+	build-asan/tests/test_e2e --gtest_filter='Cases/BadInputCatalogue.*'
 
 # libFuzzer on every parser: clang in build-fuzz/, each target run FUZZ_SECONDS from its corpus
 # in fuzz/corpus/<target>/ (new inputs go to build-fuzz/corpus/, crashes to build-fuzz/crashes/).
