@@ -69,7 +69,7 @@ photogonio_test(e2e MODULES core colour LIBS photogonio_opencv_codecs  # render_
        SimulateRuler.CalibratingAPerturbedSetupOnTheSimulatedRulerRecoversTheTrueAngles
        SimulateRuler.WithoutTheOptionThereIsNoRulerAndBadRowsAreRefused
        Cases/BadInputCatalogue.* Contradictions.* OutputFaults.* CaptureCheck.*
-       CaptureInitCli.* CaptureCycles.* CaptureInputs.*)
+       CaptureInitCli.* CaptureCycles.* CaptureInputs.* CaptureInitFormats.EveryFileThatCannotBeReadByBandIsDecodedOnce)
 
 # The installed package is usable from another project.
 add_test(NAME install_find_package
