@@ -16,10 +16,10 @@ option(PHOTOGONIO_BUILD_TESTS "Build the tests" ON)
 option(PHOTOGONIO_BUILD_BENCH "Build the benchmarks (make bench turns them on)" OFF)
 # A unity build compiles each target's sources in batches of PHOTOGONIO_UNITY_BATCH files (0: the
 # whole target in one), so the headers every file includes are parsed, instantiated and optimised
-# once per batch rather than once per file. Eight keeps both cores busy to the end: with one
-# batch per target the CPU time falls by 7 %, but Ninja (1.11) starts the edges in the order of
-# its manifest, and the command line's one large batch ends the build alone on one core
-# (docs/benchmarks.md). Off for quick incremental work on one file (-DPHOTOGONIO_UNITY=OFF).
+# once per batch rather than once per file. One batch per target takes 12 % less CPU than eight
+# files a batch, but Ninja (1.11) starts the edges in the order of its manifest, and the command
+# line's one large batch then ends `make build-cli` alone on one core (docs/benchmarks.md).
+# Off for quick incremental work on one file (-DPHOTOGONIO_UNITY=OFF).
 option(PHOTOGONIO_UNITY "Compile each target's sources in batches (unity build)" ON)
 set(PHOTOGONIO_UNITY_BATCH 8 CACHE STRING "Source files per unity batch (0: one batch per target)")
 if(PHOTOGONIO_UNITY)
