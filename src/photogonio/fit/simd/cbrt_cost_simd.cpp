@@ -15,6 +15,7 @@
 // (after foreach_target.h, which includes this file once per instruction set)
 #include "hwy/contrib/math/math-inl.h"
 #include "hwy/highway.h"
+#include "photogonio/fit/simd/weighted_sum-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace photogonio::fit::simd::HWY_NAMESPACE {
@@ -22,36 +23,24 @@ namespace hn = hwy::HWY_NAMESPACE;
 
 double cbrt_weighted_sum_kernel(const double* g_measured, const double* f, const double* cos_theta_i,
                                 const double* weight, std::size_t n) {
-  const hn::ScalableTag<double> d;
-  const std::size_t lanes = hn::Lanes(d);
-  auto scalar_term = [&](std::size_t k) {
-    const double diff = g_measured[k] - std::cbrt(f[k] * cos_theta_i[k]);
-    return weight[k] * diff * diff;
-  };
-  const auto zero = hn::Zero(d), third = hn::Set(d, 1.0 / 3.0);
-  const auto smallest = hn::Set(d, DBL_MIN), largest = hn::Set(d, DBL_MAX);
-  auto acc = hn::Zero(d);
-  double total = 0.0;
-  std::size_t k = 0;
-  for (; k + lanes <= n; k += lanes) {
-    const auto x = hn::Mul(hn::LoadU(d, f + k), hn::LoadU(d, cos_theta_i + k));
+  const auto in_domain = [](auto d, auto x) {
     const auto ax = hn::Abs(x);
-    const auto is_zero = hn::Eq(x, zero);
-    const auto normal = hn::And(hn::Ge(ax, smallest), hn::Le(ax, largest));
-    if (HWY_UNLIKELY(!hn::AllTrue(d, hn::Or(normal, is_zero)))) {
-      for (std::size_t j = k; j < k + lanes; ++j) total += scalar_term(j);
-      continue;
-    }
-    const auto safe = hn::IfThenElse(is_zero, hn::Set(d, 1.0), ax);
+    const auto normal = hn::And(hn::Ge(ax, hn::Set(d, DBL_MIN)), hn::Le(ax, hn::Set(d, DBL_MAX)));
+    return hn::Or(normal, hn::Eq(x, hn::Zero(d)));
+  };
+  const auto cube_root = [](auto d, auto x) {
+    const auto third = hn::Set(d, 1.0 / 3.0);
+    const auto is_zero = hn::Eq(x, hn::Zero(d));
+    const auto safe = hn::IfThenElse(is_zero, hn::Set(d, 1.0), hn::Abs(x));
     auto y = hn::Exp(d, hn::Mul(hn::Log(d, safe), third));
     y = hn::Sub(y, hn::Mul(hn::Sub(y, hn::Div(safe, hn::Mul(y, y))), third));
-    const auto root = hn::IfThenZeroElse(is_zero, hn::CopySign(y, x));
-    const auto diff = hn::Sub(hn::LoadU(d, g_measured + k), root);
-    acc = hn::Add(acc, hn::Mul(hn::LoadU(d, weight + k), hn::Mul(diff, diff)));
-  }
-  total += hn::GetLane(hn::SumOfLanes(d, acc));
-  for (; k < n; ++k) total += scalar_term(k);
-  return total;
+    return hn::IfThenZeroElse(is_zero, hn::CopySign(y, x));
+  };
+  return transformed_weighted_sum(g_measured, f, cos_theta_i, weight, n, in_domain, cube_root,
+                                  [&](std::size_t k) {
+                                    const double diff = g_measured[k] - std::cbrt(f[k] * cos_theta_i[k]);
+                                    return weight[k] * diff * diff;
+                                  });
 }
 
 }  // namespace photogonio::fit::simd::HWY_NAMESPACE

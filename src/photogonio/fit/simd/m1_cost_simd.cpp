@@ -5,6 +5,7 @@
 #define HWY_TARGET_INCLUDE "photogonio/fit/simd/m1_cost_simd.cpp"
 #include "hwy/foreach_target.h"  // IWYU pragma: keep
 #include "hwy/highway.h"
+#include "photogonio/fit/simd/weighted_sum-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace photogonio::fit::simd::HWY_NAMESPACE {
@@ -12,21 +13,13 @@ namespace hn = hwy::HWY_NAMESPACE;
 
 double m1_weighted_sum_kernel(const double* g_measured, const double* f, const double* cos_theta_i,
                               const double* weight, std::size_t n) {
-  const hn::ScalableTag<double> d;
-  const std::size_t lanes = hn::Lanes(d);
-  auto acc = hn::Zero(d);
-  std::size_t k = 0;
-  for (; k + lanes <= n; k += lanes) {
-    const auto diff =
-        hn::Sub(hn::LoadU(d, g_measured + k), hn::Mul(hn::LoadU(d, f + k), hn::LoadU(d, cos_theta_i + k)));
-    acc = hn::Add(acc, hn::Mul(hn::LoadU(d, weight + k), hn::Mul(diff, diff)));
-  }
-  double total = hn::GetLane(hn::SumOfLanes(d, acc));
-  for (; k < n; ++k) {
-    const double diff = g_measured[k] - f[k] * cos_theta_i[k];
-    total += weight[k] * diff * diff;
-  }
-  return total;
+  return transformed_weighted_sum(
+      g_measured, f, cos_theta_i, weight, n, [](auto d, auto) { return hn::FirstN(d, hn::Lanes(d)); },
+      [](auto, auto x) { return x; },
+      [&](std::size_t k) {
+        const double diff = g_measured[k] - f[k] * cos_theta_i[k];
+        return weight[k] * diff * diff;
+      });
 }
 
 }  // namespace photogonio::fit::simd::HWY_NAMESPACE

@@ -11,6 +11,7 @@
 // (after foreach_target.h, which includes this file once per instruction set)
 #include "hwy/contrib/math/math-inl.h"
 #include "hwy/highway.h"
+#include "photogonio/fit/simd/weighted_sum-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace photogonio::fit::simd::HWY_NAMESPACE {
@@ -18,27 +19,13 @@ namespace hn = hwy::HWY_NAMESPACE;
 
 double m2_weighted_sum_kernel(const double* g_measured, const double* f, const double* cos_theta_i,
                               const double* weight, std::size_t n) {
-  const hn::ScalableTag<double> d;
-  const std::size_t lanes = hn::Lanes(d);
-  auto scalar_term = [&](std::size_t k) {
-    const double diff = g_measured[k] - std::log1p(std::max(f[k] * cos_theta_i[k], -0.999999));
-    return weight[k] * diff * diff;
-  };
-  auto acc = hn::Zero(d);
-  double total = 0.0;
-  std::size_t k = 0;
-  for (; k + lanes <= n; k += lanes) {
-    const auto x = hn::Mul(hn::LoadU(d, f + k), hn::LoadU(d, cos_theta_i + k));
-    if (HWY_UNLIKELY(!hn::AllFalse(d, hn::Lt(x, hn::Zero(d))))) {
-      for (std::size_t j = k; j < k + lanes; ++j) total += scalar_term(j);
-      continue;
-    }
-    const auto diff = hn::Sub(hn::LoadU(d, g_measured + k), hn::Log1p(d, x));
-    acc = hn::Add(acc, hn::Mul(hn::LoadU(d, weight + k), hn::Mul(diff, diff)));
-  }
-  total += hn::GetLane(hn::SumOfLanes(d, acc));
-  for (; k < n; ++k) total += scalar_term(k);
-  return total;
+  return transformed_weighted_sum(
+      g_measured, f, cos_theta_i, weight, n, [](auto d, auto x) { return hn::Not(hn::Lt(x, hn::Zero(d))); },
+      [](auto d, auto x) { return hn::Log1p(d, x); },
+      [&](std::size_t k) {
+        const double diff = g_measured[k] - std::log1p(std::max(f[k] * cos_theta_i[k], -0.999999));
+        return weight[k] * diff * diff;
+      });
 }
 
 }  // namespace photogonio::fit::simd::HWY_NAMESPACE
