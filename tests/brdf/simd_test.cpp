@@ -3,12 +3,15 @@
 // compiled for and this CPU runs.
 //
 // Tolerance: the kernels compute the scalar loop's expressions in its order without fused
-// multiply-adds, so sums, products, quotients and square roots round identically; only exp and
-// log differ. Highway's Exp is within 1 ULP and Log within 4 ULP (hwy/contrib/math/math-inl.h);
-// libm's within 1 ULP. exp(t) then differs by ≤ 2 ULP relative, and x^y = exp(y ln x) by
-// ≤ (5 |y ln x| + 2) ULP; |y ln x| ≤ 745 wherever the result is a normal number, so the
-// relative difference is ≤ 3727 · 2⁻⁵³ ≈ 4.2e-13 < 1e-12. Below 1e-300 (towards the subnormal
-// range, where a relative bound no longer holds) the difference must be below 1e-300.
+// multiply-adds, so sums, products, quotients and square roots round identically, with two
+// exceptions: exp and log (Highway's reductions and polynomials, brdf/simd/exp_log-inl.h: exp
+// within 1 ULP, log within 4 ULP; libm's within 1), and the Fresnel term of cook-torrance and
+// abc with abc's G/(cos θi cos θr), which take one division each instead of two (pair_loop-inl.h
+// fresnel_unpolarised_quotient: ≤ 16 roundings either way, ≤ 16 ULP apart). exp(t) then differs
+// by ≤ 2 ULP relative, and x^y = exp(y ln x) by ≤ (5 |y ln x| + 2) ULP; |y ln x| ≤ 745 wherever
+// the result is a normal number, so the relative difference is ≤ (3727 + 16) · 2⁻⁵³ ≈ 4.2e-13
+// < 1e-12. Below 1e-300 (towards the subnormal range, where a relative bound no longer holds)
+// the difference must be below 1e-300.
 #include <gtest/gtest.h>
 
 #include <bit>

@@ -14,27 +14,42 @@ namespace photogonio::brdf::simd::HWY_NAMESPACE {
 void abc_kernel(const PairArrays& p, const AbcTables& t, const ChannelColumns& out) {
   const D d;
   const V one = hn::Set(d, 1.0);
-  for_each_pair_vector(p, out, [&](const PairVectors& v, auto&& emit) {
-    const auto up = above(v);
-    const V hx = hn::Add(v.lx, v.vx), hy = hn::Add(v.ly, v.vy), hz = hn::Add(v.lz, v.vz);
-    const V inv_len =
-        hn::Div(one, hn::Sqrt(hn::Add(hn::Add(hn::Mul(hx, hx), hn::Mul(hy, hy)), hn::Mul(hz, hz))));
-    const V nh = hn::Mul(hz, inv_len);
-    const V c = hn::Mul(hn::Add(hn::Add(hn::Mul(v.vx, hx), hn::Mul(v.vy, hy)), hn::Mul(v.vz, hz)), inv_len);
-    const V common = hn::Div(cook_torrance_g(nh, v.lz, v.vz, c), hn::Mul(v.lz, v.vz));
-    const V one_minus_nh = hn::Sub(one, nh);
-    // D/A = (1 + B(1 − cosθh))^−C [Low2012, Eq 9].
-    auto lobe = [&](std::size_t ch) {
-      return clamped_pow(hn::Add(one, hn::Mul(hn::Set(d, t.b[ch]), one_minus_nh)), hn::Set(d, -t.c[ch]));
-    };
-    auto fresnel = [&](std::size_t ch) { return fresnel_unpolarised(c, hn::Set(d, t.eta[ch])); };
-    const V d_shared = t.shared_d ? lobe(0) : hn::Zero(d);
-    const V f_shared = t.shared_f ? fresnel(0) : hn::Zero(d);
+  for_each_pair_block(p, out, [&](const auto& pairs, const auto& emit, std::size_t count) {
+    // g_num/g_den: G/(cosθi cosθr); fresnel: F G/(cosθi cosθr), over one division.
+    BlockBuffer up, nh, c, g_num, g_den, lobe, fresnel;
+    for (std::size_t j = 0; j < count; ++j) {
+      const PairVectors v = pairs(j);
+      up.store(j, hn::VecFromMask(d, above(v)));
+      const V hx = hn::Add(v.lx, v.vx), hy = hn::Add(v.ly, v.vy), hz = hn::Add(v.lz, v.vz);
+      const V inv_len =
+          hn::Div(one, hn::Sqrt(hn::Add(hn::Add(hn::Mul(hx, hx), hn::Mul(hy, hy)), hn::Mul(hz, hz))));
+      const V nh_j = hn::Mul(hz, inv_len);
+      const V c_j =
+          hn::Mul(hn::Add(hn::Add(hn::Mul(v.vx, hx), hn::Mul(v.vy, hy)), hn::Mul(v.vz, hz)), inv_len);
+      nh.store(j, nh_j);
+      c.store(j, c_j);
+      const Quotient g = cook_torrance_g_over_cosines(nh_j, v.lz, v.vz, c_j);
+      g_num.store(j, g.numerator);
+      g_den.store(j, g.denominator);
+    }
     for (std::size_t ch = 0; ch < out.channels; ++ch) {
-      const V dd = t.shared_d ? d_shared : lobe(ch);
-      const V ff = t.shared_f ? f_shared : fresnel(ch);
-      const V spec = hn::Mul(hn::Mul(hn::Mul(hn::Set(d, t.a[ch]), dd), ff), common);
-      emit(ch, hn::IfThenElseZero(up, hn::Add(hn::Set(d, t.kd[ch]), spec)));
+      if (ch == 0 || !t.shared_d) {  // D/A = (1 + B(1 − cosθh))^−C [Low2012, Eq 9]
+        const V b = hn::Set(d, t.b[ch]), minus_c = hn::Set(d, -t.c[ch]);
+        for (std::size_t j = 0; j < count; ++j)
+          lobe.store(j, clamped_log_or_nan(hn::Add(one, hn::Mul(b, hn::Sub(one, nh.load(j))))));
+        for (std::size_t j = 0; j < count; ++j) lobe.store(j, clamped_pow_from_log(lobe.load(j), minus_c));
+      }
+      if (ch == 0 || !t.shared_f) {
+        const V eta = hn::Set(d, t.eta[ch]);
+        for (std::size_t j = 0; j < count; ++j)
+          fresnel.store(
+              j, product_of(fresnel_unpolarised_quotient(c.load(j), eta), {g_num.load(j), g_den.load(j)}));
+      }
+      const V kd = hn::Set(d, t.kd[ch]), a = hn::Set(d, t.a[ch]);
+      for (std::size_t j = 0; j < count; ++j) {
+        const V spec = hn::Mul(hn::Mul(a, lobe.load(j)), fresnel.load(j));
+        emit(j, ch, hn::IfThenElseZero(hn::MaskFromVec(up.load(j)), hn::Add(kd, spec)));
+      }
     }
   });
 }

@@ -3,8 +3,12 @@
 // per file: <model>_simd.cpp), compiled for several instruction sets and chosen at run time for
 // the CPU (SSE2 baseline build; SSE4, AVX2, AVX-512 kernels). Each kernel computes the
 // same expressions in the same order as its model's scalar loop (compiled without contraction
-// into fused multiply-adds), so that only exp and log differ: Highway's Exp (≤ 1 ULP) and Log
-// (≤ 4 ULP) replace libm's, and x^y = exp(y ln x).
+// into fused multiply-adds), so that only exp and log differ (exp_log-inl.h: Highway's
+// reductions and polynomials, exp ≤ 1 ULP, log ≤ 4 ULP, and x^y = exp(y ln x)), and the
+// unpolarised Fresnel term of cook-torrance and abc with abc's G/(cosθi cosθr), each taken as
+// one quotient (pair_loop-inl.h, within 16 ULP of the scalar form). Kernels whose formula is a
+// long chain of dependent steps (lafortune, abc) run it stage by stage over blocks of pairs
+// (pair_loop-inl.h for_each_pair_block).
 //
 // Inputs are the six arrays of a DirectionBatch, or two arrays of interleaved (x, y, z) rows
 // (l_xyz[3i + k], as NumPy's (N, 3) arrays hold them), loaded and split in registers; the outputs
@@ -119,6 +123,10 @@ struct ThinFilmTables {
   const double* kd;
 };
 void thin_film(const PairArrays& p, const ThinFilmTables& t, const ChannelColumns& out);
+
+// The kernels' e^x and max(0, x)^y (exp_log-inl.h) element by element, for tests.
+void exps(const double* x, double* out, std::size_t n);
+void clamped_powers(const double* x, const double* y, double* out, std::size_t n);
 
 // The instruction sets the kernels are compiled for and this CPU runs (best first; the
 // baseline's portable EMU128 last), their names ("AVX3" = AVX-512, "AVX2", "SSE4",

@@ -15,55 +15,84 @@ namespace photogonio::brdf::simd::HWY_NAMESPACE {
 void lafortune_kernel(const PairArrays& p, const LafortuneTables& t, const ChannelColumns& out) {
   const D d;
   const std::size_t nc = out.channels, lanes = hn::Lanes(d);
-  // The cosine of lobe table entry j, cx l_x v_x + cy l_y v_y + cz l_z v_z, from the products
-  // (l_x v_x, l_y v_y, l_z v_z).
-  struct Products {
-    V xx, yy, zz;
+  // One lobe of one shape: its logarithm straight from the pairs.
+  const bool one_shape = t.lobes == 1 && t.shape_shared[0];
+  // Each channel's sum over the lobes for a block, added up lobe by lobe in the scalar loop's
+  // order (one lobe goes straight to the output).
+  const auto sums = hwy::AllocateAligned<double>(t.lobes > 1 ? nc * kBlockVectors * lanes : 1);
+  const auto sum_at = [&](std::size_t c, std::size_t j) {
+    return sums.get() + (c * kBlockVectors + j) * lanes;
   };
-  const auto cosine = [&](const Products& q, std::size_t j) {
-    return hn::Add(hn::Add(hn::Mul(hn::Set(d, t.cx[j]), q.xx), hn::Mul(hn::Set(d, t.cy[j]), q.yy)),
-                   hn::Mul(hn::Set(d, t.cz[j]), q.zz));
+  // The cosine of lobe table entry e, cx l_x v_x + cy l_y v_y + cz l_z v_z, from the products.
+  const auto cosine = [&](std::size_t e, V xx, V yy, V zz) {
+    return hn::Add(hn::Add(hn::Mul(hn::Set(d, t.cx[e]), xx), hn::Mul(hn::Set(d, t.cy[e]), yy)),
+                   hn::Mul(hn::Set(d, t.cz[e]), zz));
   };
-  const auto products = [](const PairVectors& v) {
-    return Products{hn::Mul(v.lx, v.vx), hn::Mul(v.ly, v.vy), hn::Mul(v.lz, v.vz)};
-  };
-  // Lobe k's value in channel c for every channel: once for a shared shape; one logarithm and
-  // a power per channel for a shared base (only n per channel); else a power per channel.
-  const auto for_each_channel_of_lobe = [&](const Products& q, std::size_t k, auto&& use) {
-    const std::size_t j0 = k * nc;
-    if (t.shape_shared[k]) {
-      const V shared = clamped_pow(cosine(q, j0), hn::Set(d, t.n[j0]));
-      for (std::size_t c = 0; c < nc; ++c) use(c, shared);
-    } else if (t.base_shared[k]) {
-      const ClampedLog base = clamped_log(cosine(q, j0));
-      for (std::size_t c = 0; c < nc; ++c) use(c, clamped_pow(base, hn::Set(d, t.n[j0 + c])));
-    } else {
-      for (std::size_t c = 0; c < nc; ++c) use(c, clamped_pow(cosine(q, j0 + c), hn::Set(d, t.n[j0 + c])));
+  for_each_pair_block(p, out, [&](const auto& pairs, const auto& emit, std::size_t count) {
+    // The products (l_x v_x, l_y v_y, l_z v_z); ln of a lobe's cosine.
+    BlockBuffer up, xx, yy, zz, log_cosine;
+    for (std::size_t j = 0; j < count; ++j) {
+      const PairVectors v = pairs(j);
+      up.store(j, hn::VecFromMask(d, above(v)));
+      const V x = hn::Mul(v.lx, v.vx), y = hn::Mul(v.ly, v.vy), z = hn::Mul(v.lz, v.vz);
+      if (one_shape) {
+        log_cosine.store(j, clamped_log_or_nan(cosine(0, x, y, z)));
+      } else {
+        xx.store(j, x);
+        yy.store(j, y);
+        zz.store(j, z);
+      }
     }
-  };
-  if (t.lobes == 1) {  // kd_c + w_c lobe_c, straight to the output
-    for_each_pair_vector(p, out, [&](const PairVectors& v, auto&& emit) {
-      const auto up = above(v);
-      for_each_channel_of_lobe(products(v), 0, [&](std::size_t c, V lobe) {
-        emit(c, hn::IfThenElseZero(up, hn::Add(hn::Set(d, t.kd[c]), hn::Mul(hn::Set(d, t.w[c]), lobe))));
+    const auto log_stage = [&](std::size_t e) {
+      for (std::size_t j = 0; j < count; ++j)
+        log_cosine.store(j, clamped_log_or_nan(cosine(e, xx.load(j), yy.load(j), zz.load(j))));
+    };
+    // The power n of log_cosine, handed to use(c, j, value) for channels [c_first, c_last) as
+    // soon as it is computed (the output's stores spread over the stage).
+    const auto power_stage = [&](double n, std::size_t c_first, std::size_t c_last, auto&& use) {
+      const V exponent = hn::Set(d, n);
+      for (std::size_t j = 0; j < count; ++j) {
+        const V power = clamped_pow_from_log(log_cosine.load(j), exponent);
+        for (std::size_t c = c_first; c < c_last; ++c) use(c, j, power);
+      }
+    };
+    // Lobe k's power in each channel: once for a shared shape; one logarithm and a power per
+    // channel for a shared base (only n per channel); else both per channel.
+    const auto lobe_powers = [&](std::size_t k, auto&& use) {
+      const std::size_t e0 = k * nc;
+      if (t.shape_shared[k]) {
+        if (!one_shape) log_stage(e0);
+        power_stage(t.n[e0], 0, nc, use);
+      } else if (t.base_shared[k]) {
+        log_stage(e0);
+        for (std::size_t c = 0; c < nc; ++c) power_stage(t.n[e0 + c], c, c + 1, use);
+      } else {
+        for (std::size_t c = 0; c < nc; ++c) {
+          log_stage(e0 + c);
+          power_stage(t.n[e0 + c], c, c + 1, use);
+        }
+      }
+    };
+    const auto above_or_zero = [&](std::size_t j, V value) {
+      return hn::IfThenElseZero(hn::MaskFromVec(up.load(j)), value);
+    };
+    if (t.lobes == 1) {  // kd_c + w_c lobe_c, straight to the output
+      lobe_powers(0, [&](std::size_t c, std::size_t j, V lobe) {
+        emit(j, c, above_or_zero(j, hn::Add(hn::Set(d, t.kd[c]), hn::Mul(hn::Set(d, t.w[c]), lobe))));
       });
-    });
-    return;
-  }
-  // Each channel's sum over the lobes for the current vector of pairs, added up lobe by lobe in
-  // the scalar loop's order.
-  const auto sums = hwy::AllocateAligned<double>(nc * lanes + 1);
-  double* sum = sums.get();
-  for_each_pair_vector(p, out, [&](const PairVectors& v, auto&& emit) {
-    const auto up = above(v);
-    const Products q = products(v);
-    for (std::size_t c = 0; c < nc; ++c) hn::Store(hn::Set(d, t.kd[c]), d, sum + c * lanes);
+      return;
+    }
+    for (std::size_t c = 0; c < nc; ++c) {
+      const V kd = hn::Set(d, t.kd[c]);
+      for (std::size_t j = 0; j < count; ++j) hn::Store(kd, d, sum_at(c, j));
+    }
     for (std::size_t k = 0; k < t.lobes; ++k)
-      for_each_channel_of_lobe(q, k, [&](std::size_t c, V lobe) {
+      lobe_powers(k, [&](std::size_t c, std::size_t j, V lobe) {
         const V term = hn::Mul(hn::Set(d, t.w[k * nc + c]), lobe);
-        hn::Store(hn::Add(hn::Load(d, sum + c * lanes), term), d, sum + c * lanes);
+        hn::Store(hn::Add(hn::Load(d, sum_at(c, j)), term), d, sum_at(c, j));
       });
-    for (std::size_t c = 0; c < nc; ++c) emit(c, hn::IfThenElseZero(up, hn::Load(d, sum + c * lanes)));
+    for (std::size_t c = 0; c < nc; ++c)
+      for (std::size_t j = 0; j < count; ++j) emit(j, c, above_or_zero(j, hn::Load(d, sum_at(c, j))));
   });
 }
 

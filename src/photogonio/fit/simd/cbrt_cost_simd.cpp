@@ -22,7 +22,7 @@ double cbrt_weighted_sum_kernel(const double* g_measured, const double* f, const
                                 const double* weight, std::size_t n) {
   return transformed_weighted_sum(
       g_measured, f, cos_theta_i, weight, n, [](auto d, auto x) { return cube_root_domain(d, x); },
-      [](auto d, auto x) { return cube_root(d, x); },
+      [](auto d, double* x, std::size_t count) { cube_roots_in_place(d, x, count); },
       [&](std::size_t k) {
         const double diff = g_measured[k] - std::cbrt(f[k] * cos_theta_i[k]);
         return weight[k] * diff * diff;

@@ -26,6 +26,7 @@
 #endif
 
 #include <cfloat>
+#include <cstddef>
 #include <cstdint>
 
 #include "hwy/highway.h"
@@ -43,14 +44,12 @@ HWY_INLINE auto cube_root_domain(D d, V x) {
   return hn::Or(normal, hn::Eq(x, hn::Zero(d)));
 }
 
-// ∛x with the sign of x for the lanes of cube_root_domain (0 for ±0); other lanes undefined.
+// The steps of cube_root, in two parts: r, the estimate of |x|^(−1/3) after its first Newton
+// step (and |x|, 1 for ±0, in `a`), then ∛x from them.
 template <class D, class V>
-HWY_INLINE V cube_root(D d, V x) {
+HWY_INLINE V cube_root_first_step(D d, V x, V& a) {
   const hn::RebindToUnsigned<D> du;
-  const V one = hn::Set(d, 1.0);
-  const V third = hn::Set(d, 1.0 / 3.0);
-  const auto is_zero = hn::Eq(x, hn::Zero(d));
-  const V a = hn::IfThenElse(is_zero, one, hn::Abs(x));
+  a = hn::IfThenElse(hn::Eq(x, hn::Zero(d)), hn::Set(d, 1.0), hn::Abs(x));
   const auto high = hn::ShiftRight<32>(hn::BitCast(du, a));
 #if HWY_TARGET == HWY_SCALAR
   const auto high_third = hn::Set(du, hn::GetLane(high) / 3);
@@ -60,14 +59,58 @@ HWY_INLINE V cube_root(D d, V x) {
   const auto high_third =
       hn::ShiftRight<33>(hn::MulEven(hn::BitCast(du32, high), hn::Set(du32, 0xAAAAAAABu)));
 #endif
-  V r = hn::BitCast(d, hn::ShiftLeft<32>(hn::Sub(hn::Set(du, std::uint64_t{0x553ef0fe}), high_third)));
-  const V a_third = hn::Mul(a, third), four_thirds = hn::Set(d, 4.0 / 3.0);
-  for (int step = 0; step < 3; ++step)
+  const V r = hn::BitCast(d, hn::ShiftLeft<32>(hn::Sub(hn::Set(du, std::uint64_t{0x553ef0fe}), high_third)));
+  const V a_third = hn::Mul(a, hn::Set(d, 1.0 / 3.0));
+  return hn::Mul(r, hn::Sub(hn::Set(d, 4.0 / 3.0), hn::Mul(hn::Mul(hn::Mul(a_third, r), r), r)));
+}
+template <class D, class V>
+HWY_INLINE V cube_root_middle_steps(D d, V a, V r) {
+  const V a_third = hn::Mul(a, hn::Set(d, 1.0 / 3.0)), four_thirds = hn::Set(d, 4.0 / 3.0);
+  for (int step = 1; step < 3; ++step)
     r = hn::Mul(r, hn::Sub(four_thirds, hn::Mul(hn::Mul(hn::Mul(a_third, r), r), r)));
+  return r;
+}
+template <class D, class V>
+HWY_INLINE V cube_root_last_step(D d, V x, V a, V r) {
   const V y = hn::Mul(hn::Mul(a, r), r);
   const V residual = hn::Sub(a, hn::Mul(hn::Mul(y, y), y));
-  const V root = hn::Add(y, hn::Mul(residual, hn::Mul(hn::Mul(r, r), third)));
-  return hn::IfThenZeroElse(is_zero, hn::CopySign(root, x));
+  const V root = hn::Add(y, hn::Mul(residual, hn::Mul(hn::Mul(r, r), hn::Set(d, 1.0 / 3.0))));
+  return hn::IfThenZeroElse(hn::Eq(x, hn::Zero(d)), hn::CopySign(root, x));
+}
+template <class D, class V>
+HWY_INLINE V cube_root_last_steps(D d, V x, V a, V r) {
+  return cube_root_last_step(d, x, a, cube_root_middle_steps(d, a, r));
+}
+
+// ∛x with the sign of x for the lanes of cube_root_domain (0 for ±0); other lanes undefined.
+template <class D, class V>
+HWY_INLINE V cube_root(D d, V x) {
+  V a;
+  const V r = cube_root_first_step(d, x, a);
+  return cube_root_last_steps(d, x, a, r);
+}
+
+// cube_root of the `count` vectors at x (aligned, at most 16), in place, in two passes: the
+// vectors' chains of dependent steps then overlap in the processor's out-of-order window,
+// which one vector's whole chain would fill.
+template <class D>
+HWY_INLINE void cube_roots_in_place(D d, double* x, std::size_t count) {
+  constexpr std::size_t kMaxVectors = 16, kMaxLanes = HWY_MAX_BYTES / sizeof(double);
+  HWY_ALIGN double a[kMaxVectors * kMaxLanes], r[kMaxVectors * kMaxLanes];
+  const std::size_t lanes = hn::Lanes(d);
+  for (std::size_t j = 0; j < count; ++j) {
+    hn::Vec<D> aj;
+    hn::Store(cube_root_first_step(d, hn::Load(d, x + j * lanes), aj), d, r + j * lanes);
+    hn::Store(aj, d, a + j * lanes);
+  }
+  for (std::size_t j = 0; j < count; ++j)
+    hn::Store(cube_root_middle_steps(d, hn::Load(d, a + j * lanes), hn::Load(d, r + j * lanes)), d,
+              r + j * lanes);
+  for (std::size_t j = 0; j < count; ++j) {
+    const auto at = x + j * lanes;
+    hn::Store(cube_root_last_step(d, hn::Load(d, at), hn::Load(d, a + j * lanes), hn::Load(d, r + j * lanes)),
+              d, at);
+  }
 }
 
 }  // namespace photogonio::fit::simd::HWY_NAMESPACE

@@ -15,7 +15,7 @@ double m1_weighted_sum_kernel(const double* g_measured, const double* f, const d
                               const double* weight, std::size_t n) {
   return transformed_weighted_sum(
       g_measured, f, cos_theta_i, weight, n, [](auto d, auto) { return hn::FirstN(d, hn::Lanes(d)); },
-      [](auto, auto x) { return x; },
+      [](auto, double*, std::size_t) {},
       [&](std::size_t k) {
         const double diff = g_measured[k] - f[k] * cos_theta_i[k];
         return weight[k] * diff * diff;

@@ -21,7 +21,12 @@ double m2_weighted_sum_kernel(const double* g_measured, const double* f, const d
                               const double* weight, std::size_t n) {
   return transformed_weighted_sum(
       g_measured, f, cos_theta_i, weight, n, [](auto d, auto x) { return hn::Not(hn::Lt(x, hn::Zero(d))); },
-      [](auto d, auto x) { return hn::Log1p(d, x); },
+      [](auto d, double* x, std::size_t count) {
+        for (std::size_t j = 0; j < count; ++j) {
+          double* at = x + j * hn::Lanes(d);
+          hn::Store(hn::Log1p(d, hn::Load(d, at)), d, at);
+        }
+      },
       [&](std::size_t k) {
         const double diff = g_measured[k] - std::log1p(std::max(f[k] * cos_theta_i[k], -0.999999));
         return weight[k] * diff * diff;
