@@ -11,7 +11,8 @@
 HWY_BEFORE_NAMESPACE();
 namespace photogonio::brdf::simd::HWY_NAMESPACE {
 
-void abc_kernel(const PairArrays& p, const AbcTables& t, const ChannelColumns& out) {
+// Flattened: every stage's lambda inlined (lafortune_simd.cpp).
+__attribute__((flatten)) void abc_kernel(const PairArrays& p, const AbcTables& t, const ChannelColumns& out) {
   const D d;
   const V one = hn::Set(d, 1.0);
   for_each_pair_block(p, out, [&](const auto& pairs, const auto& emit, std::size_t count) {
