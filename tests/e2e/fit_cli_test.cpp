@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "e2e/small_setup.h"
 #include "photogonio/core/csv.h"
 #include "support/test_support.h"
 
@@ -36,39 +37,12 @@ const nlohmann::json kWard = {
     {"channels", {"r", "g", "b"}},
     {"params", {{"kd", {0.35, 0.2, 0.08}}, {"ks", {0.06, 0.05, 0.04}}, {"alpha", 0.12}}}};
 
-// A 200 × 24 px sensor on [Sole2019]'s distances (as tests/simulate/test_captures.h), three lights.
-constexpr const char* kSmallSetup = R"(
-[cylinder]
-radius_mm = 56.0
-
-[camera]
-distance_mm = 630.0
-focal_px = 900.0
-width_px = 200
-height_px = 24
-
-[[light]]
-id = "L0"
-theta_deg = 0.0
-distance_mm = 1922.0
-
-[[light]]
-id = "L-20"
-theta_deg = -20.0
-distance_mm = 1922.0
-
-[[light]]
-id = "L-40"
-theta_deg = -40.0
-distance_mm = 1922.0
-)";
-
 class FitCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = test::temp_dir("fit_cli");
     std::ofstream(dir_ / "ward.json") << kWard.dump(2);
-    std::ofstream(dir_ / "setup.toml") << kSmallSetup;
+    std::ofstream(dir_ / "setup.toml") << test::kSmallSetupThreeLights;
     auto r = test::run_cli("simulate --material " + q(dir_ / "ward.json") + " --camera rgb --setup " +
                            q(dir_ / "setup.toml") + " --lights 0,-20,-40 --noise none --out " +
                            q(dir_ / "cap") + " --quiet");

@@ -13,6 +13,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "e2e/small_setup.h"
 #include "photogonio/core/csv.h"
 #include "support/test_support.h"
 
@@ -124,35 +125,8 @@ TEST_F(SpectralModelCli, RenderSeesTheFilmUnderTheGivenLight) {
   EXPECT_GT(cv::norm(film_a, film_d65, cv::NORM_INF), 1e-2 * cv::norm(film_a, cv::NORM_INF));
 }
 
-// A 200 × 24 px sensor on [Sole2019]'s distances, three lights.
-constexpr const char* kSpectralCliSetup = R"(
-[cylinder]
-radius_mm = 56.0
-
-[camera]
-distance_mm = 630.0
-focal_px = 900.0
-width_px = 200
-height_px = 24
-
-[[light]]
-id = "L0"
-theta_deg = 0.0
-distance_mm = 1922.0
-
-[[light]]
-id = "L-20"
-theta_deg = -20.0
-distance_mm = 1922.0
-
-[[light]]
-id = "L-40"
-theta_deg = -40.0
-distance_mm = 1922.0
-)";
-
 TEST_F(SpectralModelCli, SimulateCapturesTheFilmThroughTheCaptureCameraAndFitRefusesRgbTables) {
-  std::ofstream(dir_ / "setup.toml") << kSpectralCliSetup;
+  std::ofstream(dir_ / "setup.toml") << test::kSmallSetupThreeLights;
   auto capture = [&](const std::string& camera, const std::string& name) {
     auto r = test::run_cli("simulate --material " + q(dir_ / "film.json") + " --camera " + camera +
                            " --spd D65 --setup " + q(dir_ / "setup.toml") +
