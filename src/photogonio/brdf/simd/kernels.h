@@ -7,8 +7,8 @@
 // reductions and polynomials, exp ≤ 1 ULP, log ≤ 4 ULP, and x^y = exp(y ln x)), and the
 // unpolarised Fresnel term of cook-torrance and abc with abc's G/(cosθi cosθr), each taken as
 // one quotient (pair_loop-inl.h, within 16 ULP of the scalar form). Kernels whose formula is a
-// long chain of dependent steps (lafortune, abc) run it stage by stage over blocks of pairs
-// (pair_loop-inl.h for_each_pair_block).
+// long chain of dependent steps (the phong family, lafortune, abc) run it stage by stage over
+// blocks of pairs (pair_loop-inl.h for_each_pair_block).
 //
 // Inputs are the six arrays of a DirectionBatch, or two arrays of interleaved (x, y, z) rows
 // (l_xyz[3i + k], as NumPy's (N, 3) arrays hold them), loaded and split in registers; the outputs
