@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -197,6 +198,44 @@ TEST(Tiff16, BigEndianFilesAreReadLikeLibtiffReadsThem) {
   EXPECT_FLOAT_EQ(img.at(1, 0, 0), 258);
   EXPECT_FLOAT_EQ(img.at(0, 1, 0), 65535);
   EXPECT_TRUE(std::isnan(img.meta.exposure_s));  // no tag, no manifest: unknown
+}
+
+// A tag whose count claims more bytes than the file holds (an image description of 4 × 10⁹
+// characters in a 62-byte file, a fuzzer's find) is refused as truncated before anything is
+// allocated for it.
+TEST(Tiff16, ATagCountPastTheEndOfTheFileIsTruncationNotAnAllocation) {
+  const fs::path p = test::temp_dir("tiff_count") / "count.tif";
+  std::vector<unsigned char> b = {'M', 'M', 0, 42, 0, 0, 0, 8};
+  auto put16 = [&](unsigned v) {
+    b.push_back(static_cast<unsigned char>(v >> 8));
+    b.push_back(static_cast<unsigned char>(v & 0xff));
+  };
+  auto put32 = [&](unsigned v) {
+    put16(v >> 16);
+    put16(v & 0xffff);
+  };
+  auto entry = [&](unsigned tag, unsigned type, unsigned count, unsigned value) {
+    put16(tag);
+    put16(type);
+    put32(count);
+    put32(value);
+  };
+  put16(4);
+  entry(256, 4, 1, 3);            // width
+  entry(257, 4, 1, 2);            // height
+  entry(258, 4, 1, 16);           // bits per sample
+  entry(270, 2, 4000000000u, 8);  // image description: 4e9 ASCII characters from offset 8
+  put32(0);
+  std::ofstream(p, std::ios::binary)
+      .write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+  rusage before{}, after{};
+  getrusage(RUSAGE_SELF, &before);
+  const std::string m = message_of([&] { read_image_header(p); });
+  getrusage(RUSAGE_SELF, &after);
+  EXPECT_NE(m.find("count.tif"), std::string::npos) << m;
+  EXPECT_NE(m.find("truncated"), std::string::npos) << m;
+  // The process's peak memory (kB) grew by far less than the 4 GB the count claims.
+  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 100 * 1024);
 }
 
 TEST(Tiff16, WritingIsAtomicAndRefusesNaN) {

@@ -98,10 +98,15 @@ class Reader {
     size_ = fs::file_size(path, ec);
   }
   std::uint64_t size() const { return size_; }
-  void read(std::uint64_t offset, void* dst, std::size_t n) {
+  // The n bytes from offset are in the file (checked before allocating room for them: a tag's
+  // count may claim gigabytes that a short file cannot hold).
+  void require(std::uint64_t offset, std::uint64_t n) const {
     if (offset + n > size_)
       fail("the file is cut short (truncated): needs " + std::to_string(offset + n) + " bytes, has " +
            std::to_string(size_));
+  }
+  void read(std::uint64_t offset, void* dst, std::size_t n) {
+    require(offset, n);
     f_.seekg(static_cast<std::streamoff>(offset));
     f_.read(static_cast<char*>(dst), static_cast<std::streamsize>(n));
     if (!f_) fail("read error");
@@ -152,6 +157,7 @@ std::vector<double> values(Reader& r, const Entry& e) {
   const int size = type_size(e.type);
   if (size == 0 || e.count == 0) return out;
   if (e.count > (1u << 24)) r.fail("TIFF tag " + std::to_string(e.tag) + " has an implausible count");
+  r.require(e.value_offset, std::uint64_t(size) * e.count);
   std::vector<unsigned char> b(std::size_t(size) * e.count);
   r.read(e.value_offset, b.data(), b.size());
   auto u16 = [&](std::size_t o) {
@@ -222,6 +228,7 @@ constexpr double kMaxDimension = 1 << 20;  // pixels per side
 constexpr double kMaxIntTag = std::numeric_limits<int>::max();
 
 std::string ascii(Reader& r, const Entry& e) {
+  r.require(e.value_offset, e.count);
   std::string s(e.count, '\0');
   if (e.count) r.read(e.value_offset, s.data(), e.count);
   while (!s.empty() && s.back() == '\0') s.pop_back();
@@ -346,6 +353,7 @@ TiffLayout parse_tiff(const fs::path& path) {
         break;
       case kIccProfile:
         if (e.count > 0 && e.count < (1u << 24)) {
+          r.require(e.value_offset, e.count);
           std::vector<unsigned char> icc(e.count);
           r.read(e.value_offset, icc.data(), icc.size());
           icc_reason = icc_nonlinear_reason(icc);
