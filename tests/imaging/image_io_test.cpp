@@ -238,6 +238,40 @@ TEST(Tiff16, ATagCountPastTheEndOfTheFileIsTruncationNotAnAllocation) {
   EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 100 * 1024);
 }
 
+// RowsPerStrip as a RATIONAL 0/0 (NaN, a fuzzer's find) is refused in words, not cast to an int.
+TEST(Tiff16, ANonNumberRowsPerStripIsRefusedByName) {
+  const fs::path p = test::temp_dir("tiff_rows") / "rows.tif";
+  std::vector<unsigned char> b = {'M', 'M', 0, 42, 0, 0, 0, 8};
+  auto put16 = [&](unsigned v) {
+    b.push_back(static_cast<unsigned char>(v >> 8));
+    b.push_back(static_cast<unsigned char>(v & 0xff));
+  };
+  auto put32 = [&](unsigned v) {
+    put16(v >> 16);
+    put16(v & 0xffff);
+  };
+  auto entry = [&](unsigned tag, unsigned type, unsigned count, unsigned value) {
+    put16(tag);
+    put16(type);
+    put32(count);
+    put32(value);
+  };
+  const unsigned rational_at = 8 + 2 + 12 * 4 + 4;
+  put16(4);
+  entry(256, 4, 1, 3);            // width
+  entry(257, 4, 1, 2);            // height
+  entry(258, 4, 1, 16);           // bits per sample
+  entry(278, 5, 1, rational_at);  // rows per strip: RATIONAL
+  put32(0);
+  put32(0);  // 0 /
+  put32(0);  // 0
+  std::ofstream(p, std::ios::binary)
+      .write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+  const std::string m = message_of([&] { read_image_header(p); });
+  EXPECT_NE(m.find("rows.tif"), std::string::npos) << m;
+  EXPECT_NE(m.find("RowsPerStrip"), std::string::npos) << m;
+}
+
 TEST(Tiff16, WritingIsAtomicAndRefusesNaN) {
   const fs::path dir = test::temp_dir("tiff_nan");
   Image img = ramp(8, 8, 1, 0);

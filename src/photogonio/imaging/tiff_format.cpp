@@ -224,6 +224,15 @@ int int_value(Reader& r, const Entry& e, const char* name, double lo, double hi)
   return static_cast<int>(v);
 }
 
+// A value of a tag as a byte offset or count of a classic TIFF (32 bits); anything else (a
+// negative value, NaN from a RATIONAL 0/0, a fraction, 2^32 or more) is refused, never cast.
+std::uint64_t offset_value(Reader& r, const Entry& e, const char* name, double v) {
+  if (!(v >= 0.0 && v <= 4294967295.0) || v != std::floor(v))
+    r.fail(std::string("TIFF tag ") + name + " (" + std::to_string(e.tag) + ") holds " + std::to_string(v) +
+           ", not a byte offset or count");
+  return static_cast<std::uint64_t>(v);
+}
+
 constexpr double kMaxDimension = 1 << 20;  // pixels per side
 constexpr double kMaxIntTag = std::numeric_limits<int>::max();
 
@@ -328,7 +337,9 @@ TiffLayout parse_tiff(const fs::path& path) {
         t.channels = int_value(r, e, "SamplesPerPixel", 1, 1024);
         break;
       case kRowsPerStrip:
-        t.rows_per_strip = static_cast<int>(std::clamp(first_value(r, e), 0.0, 1e9));
+        // Any count of rows from 0 up (2^32 − 1, "all of them", as well), clamped to the image later.
+        t.rows_per_strip = static_cast<int>(
+            std::min(offset_value(r, e, "RowsPerStrip", first_value(r, e)), std::uint64_t{1000000000}));
         break;
       case kPlanarConfig:
         t.planar = int_value(r, e, "PlanarConfiguration", 0, kMaxIntTag);
@@ -337,10 +348,10 @@ TiffLayout parse_tiff(const fs::path& path) {
         t.sample_format = int_value(r, e, "SampleFormat", 0, kMaxIntTag);
         break;
       case kStripOffsets:
-        for (double v : values(r, e)) t.strip_offsets.push_back(static_cast<std::uint64_t>(std::max(v, 0.0)));
+        for (double v : values(r, e)) t.strip_offsets.push_back(offset_value(r, e, "StripOffsets", v));
         break;
       case kStripByteCounts:
-        for (double v : values(r, e)) t.strip_bytes.push_back(static_cast<std::uint64_t>(std::max(v, 0.0)));
+        for (double v : values(r, e)) t.strip_bytes.push_back(offset_value(r, e, "StripByteCounts", v));
         break;
       case kExposureTime:
         t.exposure_s = first_value(r, e);
@@ -361,7 +372,7 @@ TiffLayout parse_tiff(const fs::path& path) {
         }
         break;
       case kExifIfd:
-        exif = static_cast<std::uint64_t>(std::clamp(first_value(r, e), 0.0, 4294967295.0));
+        exif = offset_value(r, e, "ExifIFD", first_value(r, e));
         break;
       case kImageDescription: {
         const auto j = nlohmann::json::parse(ascii(r, e), nullptr, false);
