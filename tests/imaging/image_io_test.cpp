@@ -42,6 +42,33 @@ std::string message_of(const std::function<void()>& f) {
   return "(no InputError)";
 }
 
+// A hand-made big-endian ("MM") classic TIFF: header, then one IFD at offset 8 of 12-byte
+// entries, then whatever the test appends.
+struct BigEndianTiff {
+  std::vector<unsigned char> bytes = {'M', 'M', 0, 42, 0, 0, 0, 8};
+  void put16(unsigned v) {
+    bytes.push_back(static_cast<unsigned char>(v >> 8));
+    bytes.push_back(static_cast<unsigned char>(v & 0xff));
+  }
+  void put32(unsigned v) {
+    put16(v >> 16);
+    put16(v & 0xffff);
+  }
+  // An entry whose value field holds `value` (a SHORT's value sits in its first two bytes).
+  void entry(unsigned tag, unsigned type, unsigned count, unsigned value) {
+    put16(tag);
+    put16(type);
+    put32(count);
+    put32(value);
+  }
+  void short_entry(unsigned tag, unsigned v) { entry(tag, 3, 1, v << 16); }
+  void long_entry(unsigned tag, unsigned v) { entry(tag, 4, 1, v); }
+  void write(const fs::path& p) const {
+    std::ofstream(p, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  }
+};
+
 TEST(Tiff16, RoundTripKeepsSamplesAndMetadata) {
   const fs::path p = test::temp_dir("tiff_rt") / "a.tif";
   Image img = ramp(123, 45, 3, 0);
@@ -151,43 +178,21 @@ TEST(Tiff16, TruncatedFileIsAnInputErrorNamingIt) {
 // (libtiff) must agree.
 TEST(Tiff16, BigEndianFilesAreReadLikeLibtiffReadsThem) {
   const fs::path p = test::temp_dir("tiff_mm") / "mm.tif";
-  std::vector<unsigned char> b = {'M', 'M', 0, 42, 0, 0, 0, 8};
-  auto put16 = [&](unsigned v) {
-    b.push_back(static_cast<unsigned char>(v >> 8));
-    b.push_back(static_cast<unsigned char>(v & 0xff));
-  };
-  auto put32 = [&](unsigned v) {
-    put16(v >> 16);
-    put16(v & 0xffff);
-  };
+  BigEndianTiff t;
   const unsigned n_entries = 9, pixels_at = 8 + 2 + 12 * n_entries + 4;
-  put16(n_entries);
-  auto short_entry = [&](unsigned tag, unsigned v) {
-    put16(tag);
-    put16(3);
-    put32(1);
-    put16(v);
-    put16(0);
-  };
-  auto long_entry = [&](unsigned tag, unsigned v) {
-    put16(tag);
-    put16(4);
-    put32(1);
-    put32(v);
-  };
-  short_entry(256, 3);
-  short_entry(257, 2);
-  short_entry(258, 16);
-  short_entry(259, 1);
-  short_entry(262, 1);
-  long_entry(273, pixels_at);
-  short_entry(277, 1);
-  short_entry(278, 2);
-  long_entry(279, 12);
-  put32(0);
-  for (unsigned v : {1u, 258u, 4660u, 65535u, 0u, 30000u}) put16(v);
-  std::ofstream(p, std::ios::binary)
-      .write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+  t.put16(n_entries);
+  t.short_entry(256, 3);
+  t.short_entry(257, 2);
+  t.short_entry(258, 16);
+  t.short_entry(259, 1);
+  t.short_entry(262, 1);
+  t.long_entry(273, pixels_at);
+  t.short_entry(277, 1);
+  t.short_entry(278, 2);
+  t.long_entry(279, 12);
+  t.put32(0);
+  for (unsigned v : {1u, 258u, 4660u, 65535u, 0u, 30000u}) t.put16(v);
+  t.write(p);
   const Image img = read_image(p);
   const cv::Mat m = cv::imread(p.string(), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(m.type(), CV_16UC1);
@@ -205,29 +210,14 @@ TEST(Tiff16, BigEndianFilesAreReadLikeLibtiffReadsThem) {
 // allocated for it.
 TEST(Tiff16, ATagCountPastTheEndOfTheFileIsTruncationNotAnAllocation) {
   const fs::path p = test::temp_dir("tiff_count") / "count.tif";
-  std::vector<unsigned char> b = {'M', 'M', 0, 42, 0, 0, 0, 8};
-  auto put16 = [&](unsigned v) {
-    b.push_back(static_cast<unsigned char>(v >> 8));
-    b.push_back(static_cast<unsigned char>(v & 0xff));
-  };
-  auto put32 = [&](unsigned v) {
-    put16(v >> 16);
-    put16(v & 0xffff);
-  };
-  auto entry = [&](unsigned tag, unsigned type, unsigned count, unsigned value) {
-    put16(tag);
-    put16(type);
-    put32(count);
-    put32(value);
-  };
-  put16(4);
-  entry(256, 4, 1, 3);            // width
-  entry(257, 4, 1, 2);            // height
-  entry(258, 4, 1, 16);           // bits per sample
-  entry(270, 2, 4000000000u, 8);  // image description: 4e9 ASCII characters from offset 8
-  put32(0);
-  std::ofstream(p, std::ios::binary)
-      .write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+  BigEndianTiff t;
+  t.put16(4);
+  t.long_entry(256, 3);             // width
+  t.long_entry(257, 2);             // height
+  t.long_entry(258, 16);            // bits per sample
+  t.entry(270, 2, 4000000000u, 8);  // image description: 4e9 ASCII characters from offset 8
+  t.put32(0);
+  t.write(p);
   rusage before{}, after{};
   getrusage(RUSAGE_SELF, &before);
   const std::string m = message_of([&] { read_image_header(p); });
@@ -241,32 +231,17 @@ TEST(Tiff16, ATagCountPastTheEndOfTheFileIsTruncationNotAnAllocation) {
 // RowsPerStrip as a RATIONAL 0/0 (NaN, a fuzzer's find) is refused in words, not cast to an int.
 TEST(Tiff16, ANonNumberRowsPerStripIsRefusedByName) {
   const fs::path p = test::temp_dir("tiff_rows") / "rows.tif";
-  std::vector<unsigned char> b = {'M', 'M', 0, 42, 0, 0, 0, 8};
-  auto put16 = [&](unsigned v) {
-    b.push_back(static_cast<unsigned char>(v >> 8));
-    b.push_back(static_cast<unsigned char>(v & 0xff));
-  };
-  auto put32 = [&](unsigned v) {
-    put16(v >> 16);
-    put16(v & 0xffff);
-  };
-  auto entry = [&](unsigned tag, unsigned type, unsigned count, unsigned value) {
-    put16(tag);
-    put16(type);
-    put32(count);
-    put32(value);
-  };
+  BigEndianTiff t;
   const unsigned rational_at = 8 + 2 + 12 * 4 + 4;
-  put16(4);
-  entry(256, 4, 1, 3);            // width
-  entry(257, 4, 1, 2);            // height
-  entry(258, 4, 1, 16);           // bits per sample
-  entry(278, 5, 1, rational_at);  // rows per strip: RATIONAL
-  put32(0);
-  put32(0);  // 0 /
-  put32(0);  // 0
-  std::ofstream(p, std::ios::binary)
-      .write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+  t.put16(4);
+  t.long_entry(256, 3);             // width
+  t.long_entry(257, 2);             // height
+  t.long_entry(258, 16);            // bits per sample
+  t.entry(278, 5, 1, rational_at);  // rows per strip: RATIONAL
+  t.put32(0);
+  t.put32(0);  // 0 /
+  t.put32(0);  // 0
+  t.write(p);
   const std::string m = message_of([&] { read_image_header(p); });
   EXPECT_NE(m.find("rows.tif"), std::string::npos) << m;
   EXPECT_NE(m.find("RowsPerStrip"), std::string::npos) << m;
