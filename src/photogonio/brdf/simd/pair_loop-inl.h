@@ -167,35 +167,20 @@ HWY_INLINE auto above(const PairVectors& v) {
   return hn::And(hn::Gt(v.lz, hn::Zero(d)), hn::Gt(v.vz, hn::Zero(d)));
 }
 
-// The lanes with x > 0 and ln x there (1 elsewhere): the part of max(0, x)^y that powers of the
-// same base share.
-struct ClampedLog {
-  hn::Mask<D> positive;
-  V log;
-};
-HWY_INLINE ClampedLog clamped_log(V x) {
-  const D d;
-  const auto positive = hn::Gt(x, hn::Zero(d));
-  return {positive, log_of(d, hn::IfThenElse(positive, x, hn::Set(d, 1.0)))};
-}
-
-// max(0, x)^y as exp(y ln x), 0 for x <= 0 (lobe_math.h clamped_pow), from clamped_log(x).
-HWY_INLINE V clamped_pow(const ClampedLog& x, V y) {
-  const D d;
-  return hn::IfThenElseZero(x.positive, exp_of(d, hn::Mul(y, x.log), x.positive));
-}
-HWY_INLINE V clamped_pow(V x, V y) { return clamped_pow(clamped_log(x), y); }
-
-// clamped_pow in two stages for a block: ln x where x > 0 and NaN elsewhere, one vector to
-// keep in a BlockBuffer; then from it max(0, x)^y.
+// max(0, x)^y as exp(y ln x), 0 for x <= 0 (lobe_math.h clamped_pow), in two stages that a
+// block keeps apart: ln x where x > 0 and NaN elsewhere (one vector, for a BlockBuffer; powers
+// of the same base share it), then from it the power.
 HWY_INLINE V clamped_log_or_nan(V x) {
   const D d;
-  const ClampedLog l = clamped_log(x);
-  return hn::IfThenElse(l.positive, l.log, hn::NaN(d));
+  const auto positive = hn::Gt(x, hn::Zero(d));
+  return hn::IfThenElse(positive, log_of(d, hn::IfThenElse(positive, x, hn::Set(d, 1.0))), hn::NaN(d));
 }
 HWY_INLINE V clamped_pow_from_log(V log_or_nan, V y) {
-  return clamped_pow(ClampedLog{hn::Not(hn::IsNaN(log_or_nan)), log_or_nan}, y);
+  const D d;
+  const auto positive = hn::Not(hn::IsNaN(log_or_nan));
+  return hn::IfThenElseZero(positive, exp_of(d, hn::Mul(y, log_or_nan), positive));
 }
+HWY_INLINE V clamped_pow(V x, V y) { return clamped_pow_from_log(clamped_log_or_nan(x), y); }
 
 // A value as numerator / denominator, so that products of quotients take one division.
 struct Quotient {
